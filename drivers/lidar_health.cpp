@@ -32,8 +32,8 @@ bool LidarHealthMonitor::on_packet(std::int64_t now_ns, const DecodedPacket& pac
   last_packet_ns_ = now_ns;
   liveness_.timed_out = false;
 
-  // Blocks of one firing group: in dual mode a pair shares its azimuth.
-  const std::size_t stride = packet.return_mode == ReturnMode::kDual ? 2 : 1;
+  // Blocks of one firing group share its azimuth (a dual pair, the banks of a sequence).
+  const std::size_t stride = packet.blocks_per_group;
   const std::uint16_t first = packet.block_azimuth_cdeg[0];
   const std::uint16_t last = packet.block_azimuth_cdeg[kVelodyneBlocks - stride];
   const auto steps = static_cast<std::uint32_t>(kVelodyneBlocks / stride - 1);

@@ -1,8 +1,14 @@
 #pragma once
 // What differs between Velodyne models that share the 1206-byte data packet: the laser
-// table (elevation, azimuth offset, vertical offset), the firing timing and the distance
-// unit. One decoder reads every model through this table, so a new model is a new entry,
-// not a new decoder. Values come from each model's user manual (cited per entry).
+// table (elevation, azimuth offset, vertical offset), the firing timing, the distance
+// unit and how a firing sequence maps onto the packet's 12 blocks of 32 data points. One
+// decoder reads every model through this table, so a new model is a new entry, not a new
+// decoder. Values come from each model's user manual (cited per entry).
+//
+// Blocks that share one azimuth form a group. Up to 32 lasers, a block holds
+// 32 / lasers whole firing sequences (VLP-16: 2, HDL-32E: 1). Above 32, one sequence
+// spans `banks` = lasers / 32 consecutive blocks whose flags name the bank of 32 lasers
+// they carry — 0xFFEE, 0xFFDD, 0xFFCC, 0xFFBB, as the HDL-64E and VLS-128 number them.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,13 +16,16 @@
 
 namespace talus::drivers {
 
-inline constexpr std::size_t kMaxLasers = 32;
+inline constexpr std::size_t kMaxLasers = 128;
+inline constexpr std::size_t kVelodyneBlocks = 12;
+inline constexpr std::size_t kVelodynePointsPerBlock = 32;
 
 struct LidarModel {
   std::string_view name;
   std::uint8_t product_id;          // factory byte 2 this model reports
   std::size_t lasers;               // lasers fired in one firing sequence
-  std::size_t sequences_per_block;  // 32 data points per block / lasers
+  std::size_t sequences_per_block;  // 32 / lasers up to 32 lasers, else 1
+  std::size_t banks;                // blocks one firing sequence spans: lasers / 32, or 1
   double distance_unit_m;
   std::int64_t sequence_period_ns;  // one firing sequence including recharge
   // Time of the packet's first firing minus the packet timestamp: the VLP-16 stamps the
@@ -29,8 +38,14 @@ struct LidarModel {
   std::array<double, kMaxLasers> vertical_offset_m;   // laser origin above sensor origin
   std::array<std::int64_t, kMaxLasers> firing_time_ns;  // from its sequence's start
 
-  std::int64_t block_period_ns() const noexcept {
+  // Time from one group of blocks (one azimuth) to the next.
+  std::int64_t group_period_ns() const noexcept {
     return sequence_period_ns * static_cast<std::int64_t>(sequences_per_block);
+  }
+  // Groups in a single-return packet, and the time the packet covers.
+  std::size_t groups_per_packet() const noexcept { return kVelodyneBlocks / banks; }
+  std::int64_t packet_period_ns() const noexcept {
+    return group_period_ns() * static_cast<std::int64_t>(groups_per_packet());
   }
 };
 
@@ -42,6 +57,7 @@ inline constexpr LidarModel kVlp16{
     .product_id = 0x22,
     .lasers = 16,
     .sequences_per_block = 2,
+    .banks = 1,
     .distance_unit_m = 0.002,
     .sequence_period_ns = 55'296,
     .first_firing_after_timestamp_ns = 0,
@@ -64,6 +80,7 @@ inline constexpr LidarModel kHdl32e{
     .product_id = 0x21,
     .lasers = 32,
     .sequences_per_block = 1,
+    .banks = 1,
     .distance_unit_m = 0.002,
     .sequence_period_ns = 46'080,
     .first_firing_after_timestamp_ns = -542'592,
@@ -83,6 +100,18 @@ inline constexpr LidarModel kHdl32e{
 
 // The model named `name` ("vlp16", "hdl32e"), or nullptr.
 const LidarModel* find_lidar_model(std::string_view name) noexcept;
+
+// A configurable spinning lidar for simulation: `beams` lasers spaced evenly in elevation
+// from `lowest_deg` to `highest_deg`, packed as the Velodyne family of that size packs
+// them (16: VLP-16 layout, 32: HDL-32E, 64 to 128: banks as the VLS-128), reporting that
+// family's product byte. Timing follows the VLS-128 manual's scheme for every size:
+// lasers fire eight at a time, a firing group every 2.665 µs, and each sequence ends
+// with two 5.33 µs maintenance periods. The distance unit is 4 mm above 32 lasers (as
+// the VLS-128), 2 mm below. Dual returns are not modelled. No real sensor has this
+// evenly spaced table: it is a test instrument, not a calibration.
+inline constexpr std::string_view kNbeamModelName = "nbeam";
+bool is_valid_nbeam_count(std::size_t beams) noexcept;  // 16, 32, 64, 96 or 128
+LidarModel make_nbeam_model(std::size_t beams, double lowest_deg, double highest_deg) noexcept;
 
 // The product a factory byte names in the VLP-16 manual's table 9-2, or "" when it names
 // none. Product ids are shared between models (VLP-16 and Puck LITE), so this is a label

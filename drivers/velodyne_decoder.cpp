@@ -55,9 +55,9 @@ VelodyneDecoder::VelodyneDecoder(const LidarModel& model) noexcept
     : model_(model),
       // Twice the fastest rotation the model is specified for: encoder jitter stays well
       // inside, a corrupted azimuth almost never does.
-      max_block_step_cdeg_(static_cast<std::uint32_t>(
+      max_group_step_cdeg_(static_cast<std::uint32_t>(
           2.0 * model.max_rotation_hz * kFullTurnCdeg *
-          static_cast<double>(model.block_period_ns()) * 1e-9)) {
+          static_cast<double>(model.group_period_ns()) * 1e-9)) {
   for (std::size_t laser = 0; laser < model.lasers; ++laser) {
     const double elevation_rad = model.elevation_deg[laser] * std::numbers::pi / 180.0;
     cos_elevation_[laser] = std::cos(elevation_rad);
@@ -99,21 +99,20 @@ DecodeStatus VelodyneDecoder::check(const std::byte* packet) noexcept {
   std::array<std::uint16_t, kVelodyneBlocks> azimuth{};
   for (std::size_t block = 0; block < kVelodyneBlocks; ++block) {
     const std::byte* b = packet + block * kBlockBytes;
-    if (b[0] != std::byte{0xFF} || b[1] != std::byte{0xEE}) return DecodeStatus::kBadBlockFlag;
+    const auto bank_flag = static_cast<std::byte>(0xEE - 0x11 * (block % model_.banks));
+    if (b[0] != std::byte{0xFF} || b[1] != bank_flag) return DecodeStatus::kBadBlockFlag;
     azimuth[block] = load_le16(b + 2);
     if (azimuth[block] >= kFullTurnCdeg) return DecodeStatus::kAzimuthOutOfRange;
   }
-  const std::size_t stride = dual ? 2 : 1;
-  for (std::size_t block = 0; block + stride < kVelodyneBlocks; block += stride) {
-    if (azimuth_step_cdeg(azimuth[block], azimuth[block + stride]) > max_block_step_cdeg_) {
+  const std::size_t stride = (dual ? 2 : 1) * model_.banks;
+  for (std::size_t group = 0; group < kVelodyneBlocks; group += stride) {
+    for (std::size_t block = group + 1; block < group + stride; ++block) {
+      if (azimuth[block] != azimuth[group]) return DecodeStatus::kImplausibleAzimuthStep;
+    }
+    if (group + stride < kVelodyneBlocks &&
+        azimuth_step_cdeg(azimuth[group], azimuth[group + stride]) > max_group_step_cdeg_) {
       return DecodeStatus::kImplausibleAzimuthStep;
     }
-    if (dual && azimuth[block] != azimuth[block + 1]) {
-      return DecodeStatus::kImplausibleAzimuthStep;
-    }
-  }
-  if (dual && azimuth[kVelodyneBlocks - 2] != azimuth[kVelodyneBlocks - 1]) {
-    return DecodeStatus::kImplausibleAzimuthStep;
   }
   return DecodeStatus::kData;
 }
@@ -134,51 +133,58 @@ DecodeStatus VelodyneDecoder::decode(std::span<const std::byte> payload,
     out.block_azimuth_cdeg[block] = load_le16(packet + block * kBlockBytes + 2);
   }
 
-  // In dual mode a pair of blocks carries two echoes of the same firings: the pair is one
-  // "group" in time, and the group's blocks are its echoes.
+  // In dual mode a pair of blocks (of bank groups) carries two echoes of the same
+  // firings: the blocks sharing one azimuth are one group in time.
   const bool dual = out.return_mode == ReturnMode::kDual;
   const std::size_t echoes = dual ? 2 : 1;
-  const std::size_t groups = kVelodyneBlocks / echoes;
+  const std::size_t banks = model_.banks;
+  const std::size_t per_group = echoes * banks;
+  const std::size_t groups = kVelodyneBlocks / per_group;
   const std::size_t lasers = model_.lasers;
   const std::size_t per_block = model_.sequences_per_block;
-  const double block_ns = static_cast<double>(model_.block_period_ns());
+  const std::int64_t group_period_ns = model_.group_period_ns();
+  const double group_ns = static_cast<double>(group_period_ns);
   const ReturnKind first_kind =
       out.return_mode == ReturnMode::kStrongest ? ReturnKind::kStrongest : ReturnKind::kLast;
+  out.blocks_per_group = per_group;
   out.sequences = groups * per_block;
   out.returns_per_sequence = lasers * echoes;
 
   std::size_t next = 0;
   for (std::size_t group = 0; group < groups; ++group) {
-    const std::uint16_t azimuth = out.block_azimuth_cdeg[group * echoes];
-    // The manual's interpolation assumes constant rotation across the block; the last
-    // block borrows its predecessor's step, having no successor in the packet.
+    const std::uint16_t azimuth = out.block_azimuth_cdeg[group * per_group];
+    // The manual's interpolation assumes constant rotation across the group; the last
+    // group borrows its predecessor's step, having no successor in the packet.
     const std::size_t step_from = group + 1 < groups ? group : group - 1;
-    const double step_cdeg = azimuth_step_cdeg(out.block_azimuth_cdeg[step_from * echoes],
-                                               out.block_azimuth_cdeg[(step_from + 1) * echoes]);
+    const double step_cdeg =
+        azimuth_step_cdeg(out.block_azimuth_cdeg[step_from * per_group],
+                          out.block_azimuth_cdeg[(step_from + 1) * per_group]);
     for (std::size_t in_block = 0; in_block < per_block; ++in_block) {
       const std::size_t sequence = group * per_block + in_block;
-      const std::int64_t since_block_ns =
+      const std::int64_t since_group_ns =
           static_cast<std::int64_t>(in_block) * model_.sequence_period_ns;
       const std::int64_t sequence_offset_ns = model_.first_firing_after_timestamp_ns +
-                                              static_cast<std::int64_t>(group) *
-                                                  model_.block_period_ns() +
-                                              since_block_ns;
+                                              static_cast<std::int64_t>(group) * group_period_ns +
+                                              since_group_ns;
       out.sequence_time_offset_ns[sequence] = static_cast<std::int32_t>(sequence_offset_ns);
       out.sequence_azimuth_rad[sequence] = static_cast<float>(
-          wrap_cdeg(azimuth + step_cdeg * static_cast<double>(since_block_ns) / block_ns) *
+          wrap_cdeg(azimuth + step_cdeg * static_cast<double>(since_group_ns) / group_ns) *
           kRadPerCdeg);
       for (std::size_t laser = 0; laser < lasers; ++laser) {
-        const std::int64_t firing_ns = since_block_ns + model_.firing_time_ns[laser];
+        const std::int64_t firing_ns = since_group_ns + model_.firing_time_ns[laser];
         const double azimuth_rad =
-            wrap_cdeg(azimuth + step_cdeg * static_cast<double>(firing_ns) / block_ns +
+            wrap_cdeg(azimuth + step_cdeg * static_cast<double>(firing_ns) / group_ns +
                       model_.azimuth_offset_deg[laser] * 100.0) *
             kRadPerCdeg;
         const double cos_azimuth = std::cos(azimuth_rad);
         const double sin_azimuth = std::sin(azimuth_rad);
-        const std::size_t point = in_block * lasers + laser;
+        // Data point `slot` of the group's blocks, counted across its banks.
+        const std::size_t slot = in_block * lasers + laser;
+        const std::size_t bank = slot / kVelodynePointsPerBlock;
+        const std::size_t point = slot % kVelodynePointsPerBlock;
         for (std::size_t echo = 0; echo < echoes; ++echo) {
-          const std::byte* data =
-              packet + (group * echoes + echo) * kBlockBytes + 4 + point * 3;
+          const std::size_t block = group * per_group + echo * banks + bank;
+          const std::byte* data = packet + block * kBlockBytes + 4 + point * 3;
           const std::uint16_t raw_distance = load_le16(data);
           const double distance_m = raw_distance * model_.distance_unit_m;
           const double horizontal_m = distance_m * cos_elevation_[laser];
@@ -195,7 +201,7 @@ DecodeStatus VelodyneDecoder::decode(std::span<const std::byte> payload,
           r.laser = static_cast<std::uint8_t>(laser);
           r.kind = echo == 0 ? first_kind : ReturnKind::kStrongestOrSecond;
           // The manual: with a single echo both blocks of the pair carry the same data.
-          const std::byte* pair = data - kBlockBytes;
+          const std::byte* pair = data - banks * kBlockBytes;
           const bool copy_of_pair =
               echo == 1 && raw_distance == load_le16(pair) && data[2] == pair[2];
           r.valid = raw_distance != 0 && !copy_of_pair;

@@ -1,6 +1,7 @@
 #pragma once
-// Decodes Velodyne data packets (UDP payload, 1206 bytes: 12 blocks of flag 0xFFEE, azimuth
-// and 32 data points, then a timestamp and two factory bytes) into returns with their
+// Decodes Velodyne data packets (UDP payload, 1206 bytes: 12 blocks of flag, azimuth
+// and 32 data points, then a timestamp and two factory bytes; lidar_model.hpp says how a
+// model's firing sequences fill the blocks) into returns with their
 // firing time, interpolated azimuth and Cartesian position in the sensor frame. Position
 // packets (512 bytes, UDP 8308) are recognised and ignored. Anything else is counted under
 // the first reason it fails and dropped.
@@ -21,8 +22,6 @@ namespace talus::drivers {
 
 inline constexpr std::size_t kVelodyneDataBytes = 1206;
 inline constexpr std::size_t kVelodynePositionBytes = 512;
-inline constexpr std::size_t kVelodyneBlocks = 12;
-inline constexpr std::size_t kVelodynePointsPerBlock = 32;
 inline constexpr std::size_t kVelodyneReturnsPerPacket = kVelodyneBlocks * kVelodynePointsPerBlock;
 inline constexpr std::uint32_t kMicrosecondsPerHour = 3'600'000'000u;
 
@@ -39,10 +38,10 @@ enum class DecodeStatus : std::uint8_t {
   kData,
   kPosition,
   kWrongLength,
-  kBadBlockFlag,
+  kBadBlockFlag,            // not 0xFFEE, or not the flag of the bank the block carries
   kAzimuthOutOfRange,       // a block azimuth >= 36000 (hundredths of a degree)
   kImplausibleAzimuthStep,  // blocks go backwards, faster than the model can spin, or a
-                            // dual-return pair disagrees
+                            // dual-return pair or the banks of a sequence disagree
   kUnknownProduct,          // factory byte 2 names no Velodyne product
   kUnknownReturnMode,       // factory byte 1 is not 0x37, 0x38 or 0x39
   kUnsupportedReturnMode,   // dual returns from a model whose dual timing is undocumented
@@ -91,6 +90,9 @@ struct DecodedPacket {
   std::uint8_t product_id = 0;
   ReturnMode return_mode = ReturnMode::kStrongest;
   std::array<std::uint16_t, kVelodyneBlocks> block_azimuth_cdeg{};
+  // Consecutive blocks sharing one azimuth: 2 for a dual-return pair, the bank count for a
+  // model above 32 lasers, else 1.
+  std::size_t blocks_per_group = 1;
   // Firing sequences in time order; each holds returns_per_sequence consecutive returns
   // (laser-major; in dual mode the last echo, then the strongest, for each laser).
   std::size_t sequences = 0;
@@ -120,7 +122,7 @@ class VelodyneDecoder {
   DecodeStatus count(DecodeStatus status) noexcept;
 
   const LidarModel& model_;
-  std::uint32_t max_block_step_cdeg_;
+  std::uint32_t max_group_step_cdeg_;
   std::array<double, kMaxLasers> cos_elevation_{};
   std::array<double, kMaxLasers> sin_elevation_{};
   VelodyneCounters counters_;

@@ -1,7 +1,9 @@
 // Google Benchmark for the simulated world: one lidar scan of World::cast rays (a VLP-16
 // pattern, 16 x 1800, and a 128-beam one, 128 x 1800; 100 m range; the sensor 0.7 m
 // above the ground at the world's start pose) in the mine (tunnel, ceilings) and in the
-// open `rough` world; building the mine from its file; its ground-truth hazard map.
+// open `rough` world; one revolution of simulated lidar packets (ray casts, noise and
+// packet bytes: VLP-16 and a 128-beam banked sensor); building the mine from its file;
+// its ground-truth hazard map.
 //
 //   build/release/tools/bench_raycast --benchmark_min_time=1s
 #include <benchmark/benchmark.h>
@@ -14,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "drivers/lidar_model.hpp"
+#include "drivers/rigid_transform.hpp"
+#include "platform/sim/lidar_sim.hpp"
 #include "platform/sim/world/grid_world.hpp"
 #include "platform/sim/world/hazard_map.hpp"
 #include "platform/sim/world/world_loader.hpp"
@@ -74,6 +79,26 @@ BENCHMARK_CAPTURE(BM_Vlp16Scan, mine, std::string("mine"))->Unit(benchmark::kMil
 BENCHMARK_CAPTURE(BM_Vlp16Scan, open_rough, std::string("rough"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_128BeamScan, mine, std::string("mine"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_128BeamScan, open_rough, std::string("rough"))->Unit(benchmark::kMillisecond);
+
+// One turn at 10 Hz of LidarSim::make_packet, the sensor 0.7 m above the mine's start.
+void BM_LidarSimRevolution(benchmark::State& state, talus::drivers::LidarModel model) {
+  const World& w = world("mine");
+  const Pose2& start = w.info().start;
+  LidarSim lidar(model, {}, 1);
+  const auto pose = talus::drivers::RigidTransform::from_pose(
+      {start.x_m, start.y_m, w.ground_z(start.x_m, start.y_m) + kSensorHeightM, 0, 0, start.yaw_rad});
+  const std::int64_t packets = 100'000'000 / lidar.packet_period_ns() + 1;
+  std::array<std::byte, talus::drivers::kVelodyneDataBytes> packet{};
+  std::int64_t t_ns = 0;
+  for (auto _ : state) {
+    for (std::int64_t n = 0; n < packets; ++n, t_ns += lidar.packet_period_ns()) lidar.make_packet(t_ns, pose, w, packet);
+    benchmark::DoNotOptimize(packet.data());
+  }
+  state.counters["packets"] = static_cast<double>(packets);
+}
+BENCHMARK_CAPTURE(BM_LidarSimRevolution, vlp16, talus::drivers::kVlp16)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LidarSimRevolution, nbeam128, talus::drivers::make_nbeam_model(128, -25.0, 15.0))
+    ->Unit(benchmark::kMillisecond);
 
 void BM_BuildMine(benchmark::State& state) {
   std::size_t bytes = 0;

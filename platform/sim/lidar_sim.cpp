@@ -24,8 +24,8 @@ LidarSim::LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std:
     : model_(model),
       config_(config),
       random_(seed, kLidarStream),
-      packet_period_ns_(model.block_period_ns() * static_cast<std::int64_t>(drivers::kVelodyneBlocks)),
-      step_cdeg_per_block_(kFullTurnCdeg * config.rotation_hz * static_cast<double>(model.block_period_ns()) * 1e-9) {
+      packet_period_ns_(model.packet_period_ns()),
+      step_cdeg_per_group_(kFullTurnCdeg * config.rotation_hz * static_cast<double>(model.group_period_ns()) * 1e-9) {
   for (std::size_t l = 0; l < model.lasers; ++l) {
     const double e = model.elevation_deg[l] * std::numbers::pi / 180.0;
     cos_elevation_[l] = std::cos(e);
@@ -46,29 +46,34 @@ void LidarSim::make_packet(std::int64_t first_firing_ns, const drivers::RigidTra
                            std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept {
   const double start_cdeg = std::fmod(kFullTurnCdeg * config_.rotation_hz * static_cast<double>(first_firing_ns) * 1e-9,
                                       kFullTurnCdeg);
-  const double block_ns = static_cast<double>(model_.block_period_ns());
+  const double group_ns = static_cast<double>(model_.group_period_ns());
   const drivers::Vector3 sensor = world_from_sensor.apply({0, 0, 0});
   const double dust = world.surface(sensor.x, sensor.y).dust_density;
-  // The decoder interpolates from the integer block azimuths, each block with the step to
+  const std::size_t banks = model_.banks;
+  const std::size_t groups = model_.groups_per_packet();
+  // The decoder interpolates from the integer group azimuths, each group with the step to
   // its successor and the last with its predecessor's, so cast from exactly those.
-  std::array<long, drivers::kVelodyneBlocks> block_cdeg{};
-  for (std::size_t block = 0; block < drivers::kVelodyneBlocks; ++block) {
-    block_cdeg[block] =
-        std::lround(std::fmod(start_cdeg + step_cdeg_per_block_ * static_cast<double>(block), kFullTurnCdeg)) % 36000;
+  std::array<long, drivers::kVelodyneBlocks> group_cdeg{};
+  for (std::size_t group = 0; group < groups; ++group) {
+    group_cdeg[group] =
+        std::lround(std::fmod(start_cdeg + step_cdeg_per_group_ * static_cast<double>(group), kFullTurnCdeg)) % 36000;
   }
   for (std::size_t block = 0; block < drivers::kVelodyneBlocks; ++block) {
     std::byte* b = out.data() + block * kBlockBytes;
-    put16(b, 0xEEFF);  // flag 0xFFEE as bytes FF EE
-    const auto azimuth_cdeg = static_cast<std::uint16_t>(block_cdeg[block]);
-    put16(b + 2, azimuth_cdeg);
-    const std::size_t from = block + 1 < drivers::kVelodyneBlocks ? block : block - 1;
+    b[0] = std::byte{0xFF};
+    b[1] = static_cast<std::byte>(0xEE - 0x11 * (block % banks));  // the bank's flag
+    put16(b + 2, static_cast<std::uint16_t>(group_cdeg[block / banks]));
+  }
+  for (std::size_t group = 0; group < groups; ++group) {
+    const auto azimuth_cdeg = static_cast<double>(group_cdeg[group]);
+    const std::size_t from = group + 1 < groups ? group : group - 1;
     const double step_cdeg =
-        std::fmod(static_cast<double>(block_cdeg[from + 1] - block_cdeg[from]) + kFullTurnCdeg, kFullTurnCdeg);
+        std::fmod(static_cast<double>(group_cdeg[from + 1] - group_cdeg[from]) + kFullTurnCdeg, kFullTurnCdeg);
     for (std::size_t seq = 0; seq < model_.sequences_per_block; ++seq) {
       for (std::size_t laser = 0; laser < model_.lasers; ++laser) {
         const double firing_ns = static_cast<double>(static_cast<std::int64_t>(seq) * model_.sequence_period_ns +
                                                      model_.firing_time_ns[laser]);
-        const double a_cdeg = azimuth_cdeg + step_cdeg * firing_ns / block_ns + model_.azimuth_offset_deg[laser] * 100.0;
+        const double a_cdeg = azimuth_cdeg + step_cdeg * firing_ns / group_ns + model_.azimuth_offset_deg[laser] * 100.0;
         const auto a = static_cast<std::size_t>(std::lround(a_cdeg + kFullTurnCdeg)) % 36000;
         // Sensor frame (REP-103, azimuth clockwise from x), laser origin above the centre.
         const drivers::Vector3 o = world_from_sensor.apply({0.0, 0.0, model_.vertical_offset_m[laser]});
@@ -89,7 +94,9 @@ void LidarSim::make_packet(std::int64_t first_firing_ns, const drivers::RigidTra
           }
         }
         const double raw = range > 0 ? std::round(range / model_.distance_unit_m) : 0.0;
-        std::byte* point = b + 4 + (seq * model_.lasers + laser) * 3;
+        const std::size_t slot = seq * model_.lasers + laser;  // across the group's banks
+        std::byte* point = out.data() + (group * banks + slot / drivers::kVelodynePointsPerBlock) * kBlockBytes + 4 +
+                           (slot % drivers::kVelodynePointsPerBlock) * 3;
         put16(point, static_cast<std::uint16_t>(std::clamp(raw, 0.0, 65535.0)));
         point[2] = static_cast<std::byte>(range > 0 ? reflectivity : 0);
       }

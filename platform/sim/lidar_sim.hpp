@@ -33,18 +33,18 @@ class LidarSim {
   std::int64_t packet_period_ns() const noexcept { return packet_period_ns_; }
   // Fills one data packet whose first firing is at `first_firing_ns` (sensor clock from
   // 0 at simulation start). Allocation-free.
-  // `world_from_sensor` is the sensor's pose for the whole packet (1.3 ms).
+  // `world_from_sensor` is the sensor's pose for the whole packet (about 1 ms).
   void make_packet(std::int64_t first_firing_ns, const drivers::RigidTransform& world_from_sensor, const World& world,
                    std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept;
 
   std::uint64_t dust_returns() const noexcept { return dust_returns_; }
 
  private:
-  const drivers::LidarModel& model_;
+  const drivers::LidarModel model_;
   LidarSimConfig config_;
   SeededRandom random_;
   std::int64_t packet_period_ns_;
-  double step_cdeg_per_block_;
+  double step_cdeg_per_group_;
   std::array<double, drivers::kMaxLasers> cos_elevation_{}, sin_elevation_{};
   // cos and sin of every hundredth of a degree: firing azimuths are looked up, not computed
   // (an azimuth off by at most 0.005 degrees: 1 cm at 100 m).

@@ -1,5 +1,7 @@
 #include "platform/sim/navigation_tasks.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -10,7 +12,13 @@ namespace talus::platform::sim {
 
 namespace {
 constexpr std::size_t kOdometryBatchBytes = 64 * (2 + drivers::kOdometryDatagramBytes);
-constexpr std::size_t kLidarBatchBytes = 32 * (2 + drivers::kVelodyneDataBytes);
+
+// Four times the packets one period brings (at least 8): room for a late tick or two.
+std::size_t lidar_batch_bytes(const drivers::LidarModel& model, std::int64_t ingest_period_ns) {
+  const auto per_period = static_cast<std::size_t>((ingest_period_ns + model.packet_period_ns() - 1) /
+                                                   model.packet_period_ns());
+  return std::max<std::size_t>(8, 4 * per_period) * (2 + drivers::kVelodyneDataBytes);
+}
 constexpr std::int64_t kLioFreshNs = 300'000'000;
 }  // namespace
 
@@ -96,8 +104,8 @@ bool OdometryIngestTask::sensor_pose_at(std::int64_t sensor_time_ns, drivers::Po
 }
 
 LidarIngestTask::LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, const drivers::LidarModel& model,
-                                 drivers::SensorMotion* motion, rt::LiveSource* source)
-    : port_(journal, "lidar", "lidar_ingest", kLidarBatchBytes, source),
+                                 std::int64_t period_ns, drivers::SensorMotion* motion, rt::LiveSource* source)
+    : port_(journal, "lidar", "lidar_ingest", lidar_batch_bytes(model, period_ns), source),
       assembler_(model,
                  [&] {
                    drivers::ScanAssemblerConfig c;

@@ -77,8 +77,9 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
 
 class LidarIngestTask final : public rt::Task {
  public:
+  // `period_ns`: the task's period, which sizes its packet batch.
   LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, const drivers::LidarModel& model,
-                  drivers::SensorMotion* motion, rt::LiveSource* source);
+                  std::int64_t period_ns, drivers::SensorMotion* motion, rt::LiveSource* source);
   void step(const rt::TaskContext& context) override;
   rt::RecordedChannel<ScanSummary>& output() noexcept { return output_; }
   // The latest complete scan, for the tasks further down the chain.

@@ -58,7 +58,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
 
   // Tasks, in the order their streams are declared (a log's stream table follows it).
   odometry_ = std::make_unique<OdometryIngestTask>(journal, robot_, live ? &platform_->odometry() : nullptr);
-  lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, *drivers::find_lidar_model(config_.lidar_model),
+  const std::int64_t lidar_period_ns = schedule_.tasks[*schedule_.find_task("lidar_ingest")].period_ns;
+  lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, config_.lidar_model, lidar_period_ns,
                                              odometry_.get(), live ? &platform_->lidar() : nullptr);
   std::vector<nav::RoutePoint> route;
   for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "drivers/lidar_model.hpp"
 #include "platform/sim/lidar_sim.hpp"
 #include "rt/watchdog.hpp"
 
@@ -18,7 +19,7 @@ struct OdometryNoise {
 struct SimConfig {
   std::uint64_t seed = 1;
   double physics_hz = 200;
-  std::string lidar_model = "vlp16";
+  drivers::LidarModel lidar_model = drivers::kVlp16;
   LidarSimConfig lidar;
   OdometryNoise odometry;
   rt::EscalationConfig health;

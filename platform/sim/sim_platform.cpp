@@ -8,7 +8,7 @@
 namespace talus::platform::sim {
 
 namespace {
-constexpr std::size_t kLidarQueuePackets = 1024;   // over a second of VLP-16 packets
+constexpr std::int64_t kLidarQueueNs = 1'000'000'000;  // the lidar queue holds a second of packets
 constexpr std::size_t kOdometryQueueDatagrams = 512;
 constexpr std::size_t kDriveQueueCommands = 64;
 constexpr std::int64_t kPathPeriodNs = 100'000'000;  // a path point every 0.1 s
@@ -19,11 +19,11 @@ SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const Sim
     : world_(world),
       robot_config_(robot),
       robot_(world, robot, world.info().start),
-      lidar_sim_(*drivers::find_lidar_model(config.lidar_model), config.lidar, seed),
+      lidar_sim_(config.lidar_model, config.lidar, seed),
       odometry_sim_(config.odometry, seed),
       physics_dt_s_(1.0 / config.physics_hz),
       physics_dt_ns_(static_cast<std::int64_t>(1e9 / config.physics_hz)),
-      lidar_queue_(kLidarQueuePackets),
+      lidar_queue_(static_cast<std::size_t>(kLidarQueueNs / config.lidar_model.packet_period_ns()) + 1),
       odometry_queue_(kOdometryQueueDatagrams),
       drive_queue_(kDriveQueueCommands),
       lidar_source_(lidar_queue_),

@@ -2,7 +2,7 @@
 // every decoded return is finite and inside its packet's geometry and timing, and the scan
 // assembler (with de-skew) publishes only finite points with times inside their scan.
 //
-// Input: byte 0 picks the model; the rest is cut into 1206-byte payloads, the remainder
+// Input: byte 0 picks the model (VLP-16, HDL-32E, 128-beam banked); the rest is cut into 1206-byte payloads, the remainder
 // being one more payload of its own length.
 #include <cmath>
 #include <cstddef>
@@ -34,7 +34,7 @@ void check(bool ok) {
 
 void check_packet(const LidarModel& model, const DecodedPacket& packet) {
   check(packet.sequences * packet.returns_per_sequence == kVelodyneReturnsPerPacket);
-  const std::int64_t span_ns = model.block_period_ns() * static_cast<std::int64_t>(kVelodyneBlocks);
+  const std::int64_t span_ns = model.packet_period_ns();
   for (const LidarReturn& r : packet.returns) {
     check(r.azimuth_rad >= 0.0f && r.azimuth_rad < static_cast<float>(2 * std::numbers::pi));
     check(r.time_offset_ns >= model.first_firing_after_timestamp_ns &&
@@ -49,7 +49,8 @@ void check_packet(const LidarModel& model, const DecodedPacket& packet) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  const LidarModel& model = data[0] % 2 == 0 ? kVlp16 : kHdl32e;
+  static const LidarModel nbeam128 = make_nbeam_model(128, -25.0, 15.0);
+  const LidarModel& model = data[0] % 3 == 0 ? kVlp16 : data[0] % 3 == 1 ? kHdl32e : nbeam128;
   auto bytes = std::span(reinterpret_cast<const std::byte*>(data) + 1, size - 1);
 
   VelodyneDecoder decoder(model);

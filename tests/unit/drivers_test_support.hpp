@@ -65,9 +65,20 @@ class PacketBuilder {
   }
   // Block azimuths first, first + step, ... (mod 36000); in dual mode pairs share one.
   PacketBuilder& sweep(std::uint32_t first_cdeg, std::uint32_t step_cdeg, bool dual = false) {
+    return sweep_groups(first_cdeg, step_cdeg, dual ? 2 : 1);
+  }
+  // The same with `per_group` consecutive blocks sharing each azimuth.
+  PacketBuilder& sweep_groups(std::uint32_t first_cdeg, std::uint32_t step_cdeg, std::size_t per_group) {
     for (std::size_t block = 0; block < 12; ++block) {
-      const std::size_t group = dual ? block / 2 : block;
+      const std::size_t group = block / per_group;
       azimuth(block, static_cast<std::uint16_t>((first_cdeg + step_cdeg * group) % 36000));
+    }
+    return *this;
+  }
+  // Flags 0xFFEE, 0xFFDD, ... naming the bank of 32 lasers each block carries.
+  PacketBuilder& bank_flags(std::size_t banks) {
+    for (std::size_t block = 0; block < 12; ++block) {
+      bytes_[block * 100 + 1] = static_cast<std::byte>(0xEE - 0x11 * (block % banks));
     }
     return *this;
   }

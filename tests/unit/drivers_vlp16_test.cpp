@@ -248,12 +248,65 @@ TEST(Hdl32eDecoder, TheSameDecoderReadsTheSecondModelThroughItsTable) {
   EXPECT_EQ(decoder.counters().unsupported_return_mode, 1u);
 }
 
+TEST(NbeamModel, A128BeamSequenceSpansFourBankedBlocks) {
+  const LidarModel model = make_nbeam_model(128, -25.0, 15.0);
+  EXPECT_EQ(model.banks, 4u);
+  EXPECT_EQ(model.sequences_per_block, 1u);
+  EXPECT_EQ(model.sequence_period_ns, 53'300);  // 16 firing groups of 8, 2 maintenance
+  EXPECT_EQ(model.packet_period_ns(), 3 * 53'300);
+  EXPECT_EQ(model.firing_time_ns[40], 5 * 2'665);
+  EXPECT_DOUBLE_EQ(model.elevation_deg[0], -25.0);
+  EXPECT_DOUBLE_EQ(model.elevation_deg[127], 15.0);
+
+  // Laser 40 is bank 1 (block 1) point 8; laser 95 of the third sequence is block 10
+  // (group 2, bank 2) point 31. Distances in 4 mm units.
+  PacketBuilder builder;
+  builder.bank_flags(4).sweep_groups(1000, 20, 4).factory(0x37, 0x63).point(1, 8, 2500, 9).point(10, 31, 1000, 3);
+  VelodyneDecoder decoder(model);
+  DecodedPacket packet;
+  ASSERT_EQ(decoder.decode(builder.bytes(), packet), DecodeStatus::kData);
+  EXPECT_EQ(packet.blocks_per_group, 4u);
+  ASSERT_EQ(packet.sequences, 3u);
+  ASSERT_EQ(packet.returns_per_sequence, 128u);
+  const LidarReturn& a = packet.sequence(0)[40];
+  EXPECT_TRUE(a.valid);
+  EXPECT_EQ(a.laser, 40);
+  EXPECT_EQ(a.intensity, 9);
+  EXPECT_FLOAT_EQ(a.distance_m, 10.0f);
+  EXPECT_EQ(a.time_offset_ns, 13'325);
+  expect_point(a, expected_point(10.0, model.elevation_deg[40], 1000.0 + 20.0 * 13'325 / 53'300, 0.0));
+  // The last group borrows its predecessor's 20-centidegree step.
+  const LidarReturn& b = packet.sequence(2)[95];
+  EXPECT_EQ(b.laser, 95);
+  EXPECT_EQ(b.time_offset_ns, 2 * 53'300 + 11 * 2'665);
+  expect_point(b, expected_point(4.0, model.elevation_deg[95], 1040.0 + 20.0 * 29'315 / 53'300, 0.0));
+  std::size_t valid = 0;
+  for (const LidarReturn& r : packet.returns) valid += r.valid ? 1 : 0;
+  EXPECT_EQ(valid, 2u);
+
+  // A block flagged as another bank, banks of one sequence at different azimuths, and
+  // dual returns (not modelled for this sensor) are refused.
+  PacketBuilder wrong_bank = builder;
+  wrong_bank.at(101) = std::byte{0xEE};
+  EXPECT_EQ(decoder.decode(wrong_bank.bytes(), packet), DecodeStatus::kBadBlockFlag);
+  PacketBuilder split = builder;
+  split.azimuth(2, 1001);
+  EXPECT_EQ(decoder.decode(split.bytes(), packet), DecodeStatus::kImplausibleAzimuthStep);
+  PacketBuilder dual = builder;
+  dual.factory(0x39, 0x63);
+  EXPECT_EQ(decoder.decode(dual.bytes(), packet), DecodeStatus::kUnsupportedReturnMode);
+  // A VLP-16 table reading these packets sees the bank flags as corruption.
+  VelodyneDecoder vlp16(kVlp16);
+  EXPECT_EQ(vlp16.decode(builder.bytes(), packet), DecodeStatus::kBadBlockFlag);
+}
+
 TEST(LidarModel, TablesAreFoundByName) {
   EXPECT_EQ(find_lidar_model("vlp16"), &kVlp16);
   EXPECT_EQ(find_lidar_model("hdl32e"), &kHdl32e);
   EXPECT_EQ(find_lidar_model("vls128"), nullptr);
-  EXPECT_EQ(kVlp16.block_period_ns(), 110'592);
-  EXPECT_EQ(kHdl32e.block_period_ns(), 46'080);
+  EXPECT_EQ(kVlp16.group_period_ns(), 110'592);
+  EXPECT_EQ(kHdl32e.group_period_ns(), 46'080);
+  EXPECT_EQ(kVlp16.packet_period_ns(), 12 * 110'592);
   EXPECT_EQ(velodyne_product_name(0x22), "VLP-16 / Puck LITE");
   EXPECT_EQ(velodyne_product_name(0x00), "");
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "../support/sim_run.hpp"
 #include "platform/run_header.hpp"
@@ -71,6 +72,23 @@ TEST(SimScenario, SameSeedSameSensorDataDifferentSeedDifferentNoise) {
   ASSERT_EQ(record_sim(c, "rough", "husky", 4, 5.0, false), 0);
   EXPECT_EQ(lidar_digest(a + "/run.tlog"), lidar_digest(b + "/run.tlog"));
   EXPECT_NE(lidar_digest(a + "/run.tlog"), lidar_digest(c + "/run.tlog"));
+}
+
+TEST(SimScenario, A128BeamLidarRunsClosedLoopAndReplaysBitForBit) {
+  // config/sim.yaml with its VLP-16 swapped for a 128-beam lidar; record_sim verifies
+  // the replay after recording and fails the run when it diverges.
+  const std::string dir = fresh_dir("sim-nbeam");
+  std::string text = read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml");
+  const std::size_t at = text.find("  model: vlp16");
+  text.replace(at, text.find('\n', at) + 1 - at, "  model: nbeam\n  beams: 128\n  lowest_deg: -25\n  highest_deg: 15\n");
+  const std::string config = dir + "-sim.yaml";
+  std::ofstream(config) << text;
+  ASSERT_EQ(record_sim(dir, "rough", "husky", 0, 2.0, true, config), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0);
+  EXPECT_EQ(summary_number(summary, "lidar_malformed_packets"), 0.0);
+  // 10 Hz for 2 s: the first scan starts mid-turn and is not counted until its cut.
+  EXPECT_GE(summary_number(summary, "lidar_scans"), 19.0);
 }
 
 TEST(SimScenario, UnknownWorldNameListsTheBuiltInOnes) {
