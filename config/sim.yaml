@@ -3,8 +3,7 @@
 seed: 1
 physics_hz: 200
 
-lidar:
-  model: vlp16             # vlp16, hdl32e, or nbeam with beams (16-128), lowest_deg, highest_deg
+lidar:                     # every lidar of the robot (its YAML names their models)
   rotation_hz: 10
   max_range_m: 100
   range_noise_m: 0.01      # standard deviation

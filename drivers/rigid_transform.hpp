@@ -2,6 +2,7 @@
 // Rigid-body poses for de-skew and extrinsics: a rotation matrix and a translation, built
 // from x y z roll pitch yaw (REP-103: R = Rz(yaw) Ry(pitch) Rx(roll), fixed axes). Small
 // and self-contained because drivers/ may depend on rt/ only.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -32,6 +33,13 @@ class RigidTransform {
              {-sp, cp * sr, cp * cr}}};
     t.t_ = {pose.x_m, pose.y_m, pose.z_m};
     return t;
+  }
+
+  // The pose this transform places the child at (roll, pitch, yaw as from_pose takes them;
+  // pitch in [-pi/2, pi/2]).
+  Pose3 to_pose() const noexcept {
+    return {t_[0], t_[1], t_[2], std::atan2(r_[2][1], r_[2][2]),
+            std::asin(std::clamp(-r_[2][0], -1.0, 1.0)), std::atan2(r_[1][0], r_[0][0])};
   }
 
   Vector3 apply(const Vector3& p) const noexcept {

@@ -16,4 +16,22 @@ class SensorMotion {
   virtual bool sensor_pose_at(std::int64_t sensor_time_ns, Pose3& pose) = 0;
 };
 
+// A sensor rigidly mounted on a body whose motion `body` knows (the same clock): one
+// body motion, an odometry estimate of the base, serves every sensor on the robot.
+class MountedSensorMotion final : public SensorMotion {
+ public:
+  MountedSensorMotion(SensorMotion& body, const RigidTransform& body_from_sensor) noexcept
+      : body_(body), body_from_sensor_(body_from_sensor) {}
+  bool sensor_pose_at(std::int64_t sensor_time_ns, Pose3& pose) override {
+    Pose3 body_pose;
+    if (!body_.sensor_pose_at(sensor_time_ns, body_pose)) return false;
+    pose = (RigidTransform::from_pose(body_pose) * body_from_sensor_).to_pose();
+    return true;
+  }
+
+ private:
+  SensorMotion& body_;
+  RigidTransform body_from_sensor_;
+};
+
 }  // namespace talus::drivers

@@ -5,7 +5,13 @@ list(FILTER TALUS_PLATFORM_SOURCES EXCLUDE REGEX "/main\\.cpp$")
 add_library(talus_platform STATIC ${TALUS_PLATFORM_SOURCES})
 # libpng writes the simulated runs' map.png (platform/sim/world/png_file.cpp).
 find_package(PNG REQUIRED)
-target_link_libraries(talus_platform PUBLIC talus_rt talus_drivers talus_nav yaml-cpp PRIVATE PNG::PNG)
+# urdfdom reads robot descriptions (platform/robot/robot_model.cpp); tinyxml, the XML
+# parser urdfdom is built on, gives line numbers for its errors (urdf_attribute_check.cpp).
+find_package(urdfdom REQUIRED)
+find_library(TALUS_TINYXML tinyxml REQUIRED)
+target_include_directories(talus_platform SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(talus_platform PUBLIC talus_rt talus_drivers talus_nav yaml-cpp
+                      PRIVATE PNG::PNG ${urdfdom_LIBRARIES} ${TALUS_TINYXML})
 target_compile_definitions(talus_platform PUBLIC
   TALUS_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -7,6 +7,8 @@
 #include "platform/cli/sessions.hpp"
 #include "platform/config/config_reader.hpp"
 #include "platform/config/named_config.hpp"
+#include "platform/robot/robot_config.hpp"
+#include "platform/robot/robot_report.hpp"
 #include "platform/version.hpp"
 
 namespace {
@@ -20,6 +22,7 @@ const char* kUsage =
     "  sim       closed-loop mission against the simulated platform (the main job)\n"
     "  demo      run the demonstration task set, record it, verify its own replay\n"
     "  replay    re-execute a recorded log under virtual time (--verify: bit for bit)\n"
+    "  robot-info  what Talus derives from a URDF: footprint, clearance, contacts, mounts\n"
     "\n"
     "  talus <command> --help    options of one command\n"
     "  talus --version           build identification\n"
@@ -92,7 +95,8 @@ int sim_command(int argc, char** argv) {
   using talus::platform::ConfigReader;
   using talus::platform::resolve_named_config;
   const auto world = ConfigReader::from_file(resolve_named_config("worlds", cl.value_or("--world", "mine"), "--world"));
-  const auto robot = ConfigReader::from_file(resolve_named_config("robots", cl.value_or("--platform", "husky"), "--platform"));
+  const auto robot = talus::platform::read_robot_files(
+      resolve_named_config("robots", cl.value_or("--platform", "husky"), "--platform"));
   const auto config = ConfigReader::from_file(cl.value_or("--sim-config", default_config("sim.yaml")));
   const auto schedule = ConfigReader::from_file(cl.value_or("--schedule", default_config("schedule.yaml")));
 
@@ -100,7 +104,8 @@ int sim_command(int argc, char** argv) {
   request.header.add("schedule", schedule.file(), schedule.text());
   request.header.add("config", config.file(), config.text());
   request.header.add("world", world.file(), world.text());
-  request.header.add("robot", robot.file(), robot.text());
+  request.header.add("robot", robot.yaml_file, robot.yaml_text);
+  request.header.add("urdf", robot.urdf_file, robot.urdf_text);
   return talus::platform::cli::record_run(request);
 }
 
@@ -114,6 +119,29 @@ int replay_command(int argc, char** argv) {
   const auto outcome = talus::platform::cli::replay_log(cl.positionals()[0], cl.flag("--verify"));
   std::fputs(outcome.report.c_str(), outcome.exit_code == 0 ? stdout : stderr);
   return outcome.exit_code;
+}
+
+int robot_info_command(int argc, char** argv) {
+  CommandLine cl("robot-info",
+                 "Reads a URDF as Talus does before driving and prints what it derives: the link\n"
+                 "tree, the footprint and ground clearance, every collision shape, the wheel or foot\n"
+                 "contacts and, with --robot, the mounts of the robot's lidars through their joint\n"
+                 "chains, its lidars and its limits. A URDF Talus cannot use stops with exit code 2.",
+                 {{"--urdf", "FILE", "the robot description (default: the one --robot names)"},
+                  {"--robot", "ROBOT", "built-in robot (config/robots/) or a robot YAML"}});
+  if (!cl.parse(argc, argv)) return 0;
+  const auto urdf = cl.value("--urdf");
+  const auto robot = cl.value("--robot");
+  if (!urdf && !robot) throw talus::platform::cli::UsageError("talus robot-info: give --urdf FILE, --robot ROBOT or both");
+  if (robot) {
+    const auto files = talus::platform::read_robot_files(
+        talus::platform::resolve_named_config("robots", *robot, "--robot"), urdf.value_or(""));
+    std::fputs(talus::platform::describe_robot(talus::platform::parse_robot_config(files)).c_str(), stdout);
+  } else {
+    const std::string text = talus::platform::read_config_text(*urdf);
+    std::fputs(talus::platform::describe_robot_model(talus::platform::read_robot_model(text, *urdf, {})).c_str(), stdout);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -131,6 +159,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "demo") return demo_command(argc - 2, argv + 2);
     if (command == "replay") return replay_command(argc - 2, argv + 2);
+    if (command == "robot-info") return robot_info_command(argc - 2, argv + 2);
     if (command == "sim") return sim_command(argc - 2, argv + 2);
     std::fprintf(stderr, "talus: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;

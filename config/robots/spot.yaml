@@ -2,17 +2,10 @@
 # stairs, sideways walking.
 name: spot
 kind: legged
-body:
-  length_m: 1.10
-  width_m: 0.50
-  height_m: 0.20           # body box; it stands on its legs above the ground clearance
-  ground_clearance_m: 0.35
-  wheel_radius_m: 0.0
-  track_width_m: 0.40       # foot to foot across
-lidar_mount:
-  x_m: 0.2
-  y_m: 0.0
-  z_m: 0.70
+urdf: spot.urdf             # beside this file: body, contacts, sensor mounts
+base_link: body
+lidars:                      # each a URDF link; its mount comes from the joint chain
+  - {frame: velodyne, model: vlp16}
 limits:
   max_speed_mps: 1.6
   max_accel_mps2: 1.5

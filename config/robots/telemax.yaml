@@ -2,17 +2,11 @@
 # capable (45 deg stairs, 0.5 m steps with flippers), 1.1 m/s.
 name: telemax
 kind: tracked
-body:
-  length_m: 1.10
-  width_m: 0.46
-  height_m: 0.60
-  ground_clearance_m: 0.12
-  wheel_radius_m: 0.10
-  track_width_m: 0.38
-lidar_mount:
-  x_m: 0.1
-  y_m: 0.0
-  z_m: 0.70
+urdf: telemax.urdf             # beside this file: body, contacts, sensor mounts
+base_link: base_link
+lidars:                      # each a URDF link; its mount comes from the joint chain
+  - {frame: top_lidar, model: vlp16}
+  - {frame: front_lidar, model: vlp16}
 limits:
   max_speed_mps: 1.1
   max_accel_mps2: 0.8

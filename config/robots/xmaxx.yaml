@@ -2,18 +2,10 @@
 # 22 m/s top speed, steering about +/-30 deg.
 name: xmaxx
 kind: ackermann
-body:
-  length_m: 0.78
-  width_m: 0.52
-  height_m: 0.30
-  ground_clearance_m: 0.10
-  wheel_radius_m: 0.10
-  track_width_m: 0.44
-  wheelbase_m: 0.51
-lidar_mount:
-  x_m: 0.1
-  y_m: 0.0
-  z_m: 0.40
+urdf: xmaxx.urdf             # beside this file: body, contacts, sensor mounts
+base_link: base_link
+lidars:                      # each a URDF link; its mount comes from the joint chain
+  - {frame: velodyne, model: vlp16}
 limits:
   max_speed_mps: 22.0
   max_accel_mps2: 4.0

@@ -17,13 +17,15 @@ ConfigReader::ConfigReader(const std::string& text, std::string file)
   if (!root_.IsMap()) throw ConfigException({{file_, 1}, "(document)", "expected a map of keys"});
 }
 
-ConfigReader ConfigReader::from_file(const std::string& path) {
+std::string read_config_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigException({{path, 0}, "(file)", "cannot be read"});
   std::ostringstream text;
   text << in.rdbuf();
-  return ConfigReader(text.str(), path);
+  return text.str();
 }
+
+ConfigReader ConfigReader::from_file(const std::string& path) { return ConfigReader(read_config_text(path), path); }
 
 void ConfigReader::fail(const YAML::Node& at, const std::string& key,
                         const std::string& message) const {

@@ -23,6 +23,9 @@ class ConfigException : public std::runtime_error {
   rt::ConfigError error_;
 };
 
+// The whole text of a configuration file; throws ConfigException when it cannot be read.
+std::string read_config_text(const std::string& path);
+
 class ConfigReader {
  public:
   // Parses `text`, reporting errors against `file`. Throws ConfigException.

@@ -1,8 +1,12 @@
 #include "platform/robot/robot_config.hpp"
 
+#include <algorithm>
+#include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "platform/config/config_reader.hpp"
+#include "platform/config/lidar_model_config.hpp"
 #include "platform/config/named_config.hpp"
 
 namespace talus::platform {
@@ -17,13 +21,43 @@ const char* to_string(PlatformKind kind) noexcept {
   return "?";
 }
 
-RobotConfig parse_robot_config(const std::string& text, const std::string& file) {
-  const ConfigReader r(text, file);
+namespace {
+
+rt::SourceLocation where(const ConfigReader& r, const YAML::Node& node) { return {r.file(), r.line_of(node)}; }
+
+// Wheel radius, track width and wheelbase from the contacts: the spread of their points.
+void take_contacts(RobotConfig& c) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double x_min = inf, x_max = -inf, y_min = inf, y_max = -inf;
+  for (const ContactPoint& contact : c.model.contacts) {
+    if (contact.kind == ContactPoint::Kind::kWheel) c.wheel_radius_m = std::max(c.wheel_radius_m, contact.radius_m);
+    x_min = std::min(x_min, contact.base_m.x);
+    x_max = std::max(x_max, contact.base_m.x);
+    y_min = std::min(y_min, contact.base_m.y);
+    y_max = std::max(y_max, contact.base_m.y);
+  }
+  c.track_width_m = y_max - y_min;
+  c.wheelbase_m = x_max - x_min;
+}
+
+}  // namespace
+
+std::string robot_urdf_path(const std::string& yaml_text, const std::string& yaml_file) {
+  const ConfigReader r(yaml_text, yaml_file);
+  const auto urdf = r.required<std::string>(r.root(), "urdf", "");
+  return std::filesystem::path(urdf).is_absolute()
+             ? urdf
+             : (std::filesystem::path(yaml_file).parent_path() / urdf).lexically_normal().string();
+}
+
+RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& yaml_file,
+                               const std::string& urdf_text, const std::string& urdf_file) {
+  const ConfigReader r(yaml_text, yaml_file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"name", "kind", "urdf", "body", "lidar_mount", "limits"});
+  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits"});
   RobotConfig c;
-  c.text = text;
-  c.file = file;
+  c.text = yaml_text;
+  c.file = yaml_file;
   c.name = r.required<std::string>(root, "name", "");
   const std::string kind = r.required<std::string>(root, "kind", "");
   bool known = false;
@@ -35,47 +69,71 @@ RobotConfig parse_robot_config(const std::string& text, const std::string& file)
     }
   }
   if (!known) r.fail(root["kind"], "kind", "'" + kind + "' is not one of skid_steer, tracked, ackermann, legged");
-  c.urdf = r.optional<std::string>(root, "urdf", "", "");
+  r.required<std::string>(root, "urdf", "");
 
-  const auto metres = [&](const YAML::Node& map, const char* key, const std::string& path, double low, double high) {
+  const auto number = [&](const YAML::Node& map, const char* key, const std::string& path, double low, double high) {
     return r.in_range(map, key, path, r.required<double>(map, key, path), low, high);
   };
-  const YAML::Node body = r.map(root, "body", "");
-  r.allow_only(body, "body", {"length_m", "width_m", "height_m", "ground_clearance_m", "wheel_radius_m",
-                              "track_width_m", "wheelbase_m"});
-  c.length_m = metres(body, "length_m", "body", 0.05, 20.0);
-  c.width_m = metres(body, "width_m", "body", 0.05, 20.0);
-  c.height_m = metres(body, "height_m", "body", 0.01, 10.0);
-  c.ground_clearance_m = metres(body, "ground_clearance_m", "body", 0.0, 5.0);
-  c.wheel_radius_m = metres(body, "wheel_radius_m", "body", 0.0, 5.0);
-  c.track_width_m = metres(body, "track_width_m", "body", 0.01, 20.0);
-  c.wheelbase_m = r.in_range(body, "wheelbase_m", "body", r.optional<double>(body, "wheelbase_m", "body", 0.0), 0.0, 20.0);
-  if (c.kind == PlatformKind::kAckermann && c.wheelbase_m <= 0) {
-    r.fail(body, "body.wheelbase_m", "an Ackermann platform needs its wheelbase");
+  RobotModelOptions options;
+  if (root["base_link"]) options.base_link = NamedLink{r.required<std::string>(root, "base_link", ""), where(r, root["base_link"])};
+  if (root["body"]) {
+    const YAML::Node body = r.map(root, "body", "");
+    r.allow_only(body, "body", {"length_m", "width_m", "height_m", "ground_clearance_m"});
+    options.fallback = FallbackFootprint{number(body, "length_m", "body", 0.05, 20.0), number(body, "width_m", "body", 0.05, 20.0),
+                                         number(body, "height_m", "body", 0.01, 10.0),
+                                         number(body, "ground_clearance_m", "body", 0.0, 5.0), where(r, body)};
   }
-
-  const YAML::Node mount = r.map(root, "lidar_mount", "");
-  r.allow_only(mount, "lidar_mount", {"x_m", "y_m", "z_m"});
-  c.lidar_x_m = metres(mount, "x_m", "lidar_mount", -10.0, 10.0);
-  c.lidar_y_m = metres(mount, "y_m", "lidar_mount", -10.0, 10.0);
-  c.lidar_z_m = metres(mount, "z_m", "lidar_mount", 0.0, 10.0);
+  const YAML::Node lidars = r.sequence(root, "lidars", "");
+  if (lidars.size() == 0) r.fail(lidars, "lidars", "a robot needs at least one lidar");
+  for (std::size_t i = 0; i < lidars.size(); ++i) {
+    const std::string path = "lidars[" + std::to_string(i) + "]";
+    const YAML::Node lidar = lidars[i];
+    if (!lidar.IsMap()) r.fail(lidar, path, "expected a map with frame and model");
+    r.allow_only(lidar, path, {"frame", "model", "beams", "lowest_deg", "highest_deg"});
+    const auto frame = r.required<std::string>(lidar, "frame", path);
+    for (const LidarMount& other : c.lidars) {
+      if (other.frame == frame) r.fail(lidar["frame"], path + ".frame", "'" + frame + "' carries another lidar already");
+    }
+    c.lidars.push_back({frame, parse_lidar_model(r, lidar, path), {}});
+    options.sensor_frames.push_back({frame, where(r, lidar["frame"])});
+  }
 
   const YAML::Node limits = r.map(root, "limits", "");
   r.allow_only(limits, "limits", {"max_speed_mps", "max_accel_mps2", "max_yaw_rate_degps", "max_tilt_deg",
                                   "max_step_m", "min_turn_radius_m"});
   constexpr double kDeg = std::numbers::pi / 180.0;
-  c.max_speed_mps = metres(limits, "max_speed_mps", "limits", 0.01, 100.0);
-  c.max_accel_mps2 = metres(limits, "max_accel_mps2", "limits", 0.01, 100.0);
-  c.max_yaw_rate_radps = metres(limits, "max_yaw_rate_degps", "limits", 1.0, 1000.0) * kDeg;
-  c.max_tilt_rad = metres(limits, "max_tilt_deg", "limits", 1.0, 89.0) * kDeg;
-  c.max_step_m = metres(limits, "max_step_m", "limits", 0.0, 5.0);
-  c.min_turn_radius_m = metres(limits, "min_turn_radius_m", "limits", 0.0, 100.0);
+  c.max_speed_mps = number(limits, "max_speed_mps", "limits", 0.01, 100.0);
+  c.max_accel_mps2 = number(limits, "max_accel_mps2", "limits", 0.01, 100.0);
+  c.max_yaw_rate_radps = number(limits, "max_yaw_rate_degps", "limits", 1.0, 1000.0) * kDeg;
+  c.max_tilt_rad = number(limits, "max_tilt_deg", "limits", 1.0, 89.0) * kDeg;
+  c.max_step_m = number(limits, "max_step_m", "limits", 0.0, 5.0);
+  c.min_turn_radius_m = number(limits, "min_turn_radius_m", "limits", 0.0, 100.0);
+
+  c.model = read_robot_model(urdf_text, urdf_file, options);
+  for (LidarMount& lidar : c.lidars) lidar.base_from_sensor = c.model.sensor(lidar.frame)->base_from_sensor;
+  c.length_m = c.model.length_m();
+  c.width_m = c.model.width_m();
+  c.ground_clearance_m = c.model.ground_clearance_m();
+  c.height_m = c.model.chassis.max_m.z - c.model.chassis.min_m.z;
+  take_contacts(c);
   return c;
 }
 
+RobotFiles read_robot_files(const std::string& yaml_file, const std::string& urdf_override) {
+  RobotFiles files;
+  files.yaml_file = yaml_file;
+  files.yaml_text = read_config_text(yaml_file);
+  files.urdf_file = urdf_override.empty() ? robot_urdf_path(files.yaml_text, yaml_file) : urdf_override;
+  files.urdf_text = read_config_text(files.urdf_file);
+  return files;
+}
+
+RobotConfig parse_robot_config(const RobotFiles& files) {
+  return parse_robot_config(files.yaml_text, files.yaml_file, files.urdf_text, files.urdf_file);
+}
+
 RobotConfig load_robot_config(const std::string& name_or_file) {
-  const ConfigReader reader = ConfigReader::from_file(resolve_named_config("robots", name_or_file, "--platform"));
-  return parse_robot_config(reader.text(), reader.file());
+  return parse_robot_config(read_robot_files(resolve_named_config("robots", name_or_file, "--platform")));
 }
 
 }  // namespace talus::platform

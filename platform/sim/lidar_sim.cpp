@@ -12,7 +12,7 @@ constexpr double kFullTurnCdeg = 36000.0;
 constexpr std::size_t kBlockBytes = 100;
 constexpr std::uint8_t kReflectivity = 40;
 constexpr std::uint8_t kDustReflectivity = 3;
-constexpr std::uint64_t kLidarStream = 101;  // the lidar's own stream of the run's seed
+constexpr std::uint64_t kLidarStreams = 1000;  // lidar N draws from stream 1000 + N of the run's seed
 
 void put16(std::byte* p, std::uint16_t v) {
   p[0] = static_cast<std::byte>(v & 0xFF);
@@ -20,10 +20,10 @@ void put16(std::byte* p, std::uint16_t v) {
 }
 }  // namespace
 
-LidarSim::LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std::uint64_t seed)
+LidarSim::LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std::uint64_t seed, std::uint64_t unit)
     : model_(model),
       config_(config),
-      random_(seed, kLidarStream),
+      random_(seed, kLidarStreams + unit),
       packet_period_ns_(model.packet_period_ns()),
       step_cdeg_per_group_(kFullTurnCdeg * config.rotation_hz * static_cast<double>(model.group_period_ns()) * 1e-9) {
   for (std::size_t l = 0; l < model.lasers; ++l) {

@@ -28,7 +28,8 @@ struct LidarSimConfig {
 
 class LidarSim {
  public:
-  LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std::uint64_t seed);
+  // `unit` numbers the robot's lidars: each draws its noise from a stream of its own.
+  LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std::uint64_t seed, std::uint64_t unit = 0);
 
   std::int64_t packet_period_ns() const noexcept { return packet_period_ns_; }
   // Fills one data packet whose first firing is at `first_firing_ns` (sensor clock from

@@ -22,9 +22,8 @@ std::size_t lidar_batch_bytes(const drivers::LidarModel& model, std::int64_t ing
 constexpr std::int64_t kLioFreshNs = 300'000'000;
 }  // namespace
 
-OdometryIngestTask::OdometryIngestTask(rt::Journal& journal, const RobotConfig& robot, rt::LiveSource* source)
+OdometryIngestTask::OdometryIngestTask(rt::Journal& journal, rt::LiveSource* source)
     : port_(journal, "odometry", "odometry_ingest", kOdometryBatchBytes, source),
-      mount_{robot.lidar_x_m, robot.lidar_y_m, robot.lidar_z_m, 0, 0, 0},
       output_(journal, "pose_estimate", "odometry_ingest") {}
 
 void OdometryIngestTask::step(const rt::TaskContext& context) {
@@ -97,40 +96,51 @@ bool OdometryIngestTask::sensor_pose_at(std::int64_t sensor_time_ns, drivers::Po
     base.z_m += f * (after->base.z_m - base.z_m);
     base.yaw_rad += f * std::remainder(after->base.yaw_rad - base.yaw_rad, 2.0 * std::numbers::pi);
   }
-  // The sensor rides on the base at the mount's offset, with the base's attitude.
-  const drivers::Vector3 at = drivers::RigidTransform::from_pose(base).apply({mount_.x_m, mount_.y_m, mount_.z_m});
-  pose = {at.x, at.y, at.z, base.roll_rad, base.pitch_rad, base.yaw_rad};
+  pose = base;
   return true;
 }
 
-LidarIngestTask::LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, const drivers::LidarModel& model,
-                                 std::int64_t period_ns, drivers::SensorMotion* motion, rt::LiveSource* source)
-    : port_(journal, "lidar", "lidar_ingest", lidar_batch_bytes(model, period_ns), source),
-      assembler_(model,
-                 [&] {
-                   drivers::ScanAssemblerConfig c;
-                   c.base_from_sensor = {robot.lidar_x_m, robot.lidar_y_m, robot.lidar_z_m, 0, 0, 0};
-                   return c;
-                 }(),
-                 motion),
-      output_(journal, "scan_summary", "lidar_ingest") {}
+LidarIngestTask::Lidar::Lidar(rt::Journal& journal, const LidarMount& mount, std::int64_t period_ns,
+                              drivers::SensorMotion& base_motion, rt::LiveSource* source)
+    : port(journal, "lidar/" + mount.frame, "lidar_ingest", lidar_batch_bytes(mount.model, period_ns), source),
+      motion(base_motion, mount.base_from_sensor),
+      assembler(mount.model,
+                [&] {
+                  drivers::ScanAssemblerConfig c;
+                  c.base_from_sensor = mount.base_from_sensor.to_pose();
+                  return c;
+                }(),
+                &motion) {}
+
+LidarIngestTask::LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, std::int64_t period_ns,
+                                 drivers::SensorMotion& base_motion, const std::vector<rt::LiveSource*>& sources)
+    : output_(journal, "scan_summary", "lidar_ingest") {
+  for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
+    lidars_.push_back(std::make_unique<Lidar>(journal, robot.lidars[unit], period_ns, base_motion,
+                                              sources.empty() ? nullptr : sources[unit]));
+  }
+}
 
 void LidarIngestTask::step(const rt::TaskContext& context) {
-  for (rt::PacketBatch batch = port_.poll(context); const auto packet = batch.next();) {
-    assembler_.add_packet(*packet, context.time_ns);
+  std::uint64_t malformed = 0;
+  for (const auto& lidar : lidars_) {
+    for (rt::PacketBatch batch = lidar->port.poll(context); const auto packet = batch.next();) {
+      lidar->assembler.add_packet(*packet, context.time_ns);
+    }
+    lidar->assembler.update(context.time_ns);
+    while (const drivers::Scan* scan = lidar->assembler.take_scan()) {
+      lidar->latest = scan;
+      ++summary_.scans;
+      summary_.last_sequence = scan->sequence;
+      summary_.last_points = static_cast<std::uint32_t>(scan->points.size());
+      summary_.last_columns = scan->columns;
+      summary_.complete = scan->complete ? 1 : 0;
+      summary_.deskewed = scan->deskewed ? 1 : 0;
+      summary_.points_total += scan->points.size();
+    }
+    malformed += lidar->assembler.health().decoder.malformed();
   }
-  assembler_.update(context.time_ns);
-  while (const drivers::Scan* scan = assembler_.take_scan()) {
-    latest_ = scan;
-    ++summary_.scans;
-    summary_.last_sequence = scan->sequence;
-    summary_.last_points = static_cast<std::uint32_t>(scan->points.size());
-    summary_.last_columns = scan->columns;
-    summary_.complete = scan->complete ? 1 : 0;
-    summary_.deskewed = scan->deskewed ? 1 : 0;
-    summary_.points_total += scan->points.size();
-  }
-  summary_.malformed_packets = assembler_.health().decoder.malformed();
+  summary_.malformed_packets = malformed;
   output_.publish(context, summary_);
 }
 

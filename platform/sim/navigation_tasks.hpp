@@ -5,6 +5,7 @@
 // work is in drivers/, the algorithms (later) in nav/.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "drivers/odometry_datagram.hpp"
@@ -27,6 +28,7 @@ struct PoseEstimate {
   std::uint32_t reserved;
 };
 
+// Over every lidar.
 struct ScanSummary {
   std::uint64_t scans;
   std::uint64_t last_sequence;
@@ -47,12 +49,13 @@ struct DriveState {
 // Decodes odometry datagrams and follows the lidar-inertial source while it is fresh and
 // not degraded; without it, dead-reckons from its last pose with wheel speed and gyro, so
 // the estimate never jumps to another source's frame (the multiplexer proper, with its
-// confidence checks, comes with the health monitor). Keeps a short pose history from
-// which the lidar's scans are de-skewed.
+// confidence checks, comes with the health monitor). Keeps a short history of the base's
+// pose from which every lidar's scans are de-skewed.
 class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
  public:
-  OdometryIngestTask(rt::Journal& journal, const RobotConfig& robot, rt::LiveSource* source);
+  OdometryIngestTask(rt::Journal& journal, rt::LiveSource* source);
   void step(const rt::TaskContext& context) override;
+  // The base's pose (the sensor clock is the odometry's).
   bool sensor_pose_at(std::int64_t sensor_time_ns, drivers::Pose3& pose) override;
   rt::RecordedChannel<PoseEstimate>& output() noexcept { return output_; }
   std::uint64_t malformed() const noexcept { return malformed_; }
@@ -64,7 +67,6 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
     drivers::Pose3 base;
   };
   rt::InputPort port_;
-  drivers::Pose3 mount_;
   std::array<Stamped, kHistory> history_{};
   std::size_t history_count_ = 0, history_next_ = 0;
   double gyro_z_radps_ = 0;
@@ -75,21 +77,31 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
   rt::RecordedChannel<PoseEstimate> output_;
 };
 
+// Every lidar of the robot: its packets (stream "lidar/FRAME"), decoded, assembled into
+// scans in the base frame through the sensor's URDF mount, de-skewed with the base motion.
 class LidarIngestTask final : public rt::Task {
  public:
-  // `period_ns`: the task's period, which sizes its packet batch.
-  LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, const drivers::LidarModel& model,
-                  std::int64_t period_ns, drivers::SensorMotion* motion, rt::LiveSource* source);
+  // `period_ns`: the task's period, which sizes each packet batch. `sources`: one per
+  // lidar, or empty in replay.
+  LidarIngestTask(rt::Journal& journal, const RobotConfig& robot, std::int64_t period_ns,
+                  drivers::SensorMotion& base_motion, const std::vector<rt::LiveSource*>& sources);
   void step(const rt::TaskContext& context) override;
   rt::RecordedChannel<ScanSummary>& output() noexcept { return output_; }
-  // The latest complete scan, for the tasks further down the chain.
-  const drivers::Scan* latest_scan() const noexcept { return latest_; }
-  drivers::LidarHealth health() const noexcept { return assembler_.health(); }
+  std::size_t lidars() const noexcept { return lidars_.size(); }
+  // The latest complete scan of lidar `unit`, for the tasks further down the chain.
+  const drivers::Scan* latest_scan(std::size_t unit) const noexcept { return lidars_[unit]->latest; }
+  drivers::LidarHealth health(std::size_t unit) const noexcept { return lidars_[unit]->assembler.health(); }
 
  private:
-  rt::InputPort port_;
-  drivers::ScanAssembler assembler_;
-  const drivers::Scan* latest_ = nullptr;
+  struct Lidar {
+    Lidar(rt::Journal& journal, const LidarMount& mount, std::int64_t period_ns, drivers::SensorMotion& base_motion,
+          rt::LiveSource* source);
+    rt::InputPort port;
+    drivers::MountedSensorMotion motion;
+    drivers::ScanAssembler assembler;
+    const drivers::Scan* latest = nullptr;
+  };
+  std::vector<std::unique_ptr<Lidar>> lidars_;
   ScanSummary summary_{};
   rt::RecordedChannel<ScanSummary> output_;
 };

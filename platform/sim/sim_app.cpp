@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "drivers/lidar_model.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
 #include "platform/sim/world/hazard_export.hpp"
@@ -42,10 +41,11 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   const RunDocument& config = header.document("config");
   const RunDocument& world = header.document("world");
   const RunDocument& robot = header.document("robot");
+  const RunDocument& urdf = header.document("urdf");
   schedule_ = load_validated_schedule(table.text, table.file, task_names());
   require_chain(schedule_, table.file, "odometry_ingest", "lidar_ingest");
   config_ = parse_sim_config(config.text, config.file);
-  robot_ = parse_robot_config(robot.text, robot.file);
+  robot_ = parse_robot_config(robot.text, robot.file, urdf.text, urdf.file);
   const std::uint64_t seed = header.seed != 0 ? header.seed : config_.seed;
   if (mode == LiveMode::kReplay) {
     world_info_ = parse_world_spec(world.text, world.file, header.seed).info;
@@ -57,10 +57,11 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   const bool live = platform_ != nullptr;
 
   // Tasks, in the order their streams are declared (a log's stream table follows it).
-  odometry_ = std::make_unique<OdometryIngestTask>(journal, robot_, live ? &platform_->odometry() : nullptr);
+  odometry_ = std::make_unique<OdometryIngestTask>(journal, live ? &platform_->odometry() : nullptr);
   const std::int64_t lidar_period_ns = schedule_.tasks[*schedule_.find_task("lidar_ingest")].period_ns;
-  lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, config_.lidar_model, lidar_period_ns,
-                                             odometry_.get(), live ? &platform_->lidar() : nullptr);
+  std::vector<rt::LiveSource*> lidar_sources;
+  for (std::size_t unit = 0; live && unit < robot_.lidars.size(); ++unit) lidar_sources.push_back(&platform_->lidar(unit));
+  lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, lidar_period_ns, *odometry_, lidar_sources);
   std::vector<nav::RoutePoint> route;
   for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
   drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
@@ -117,6 +118,11 @@ std::string SimApp::summary_fields() const {
   const RobotSim& robot = platform_->robot();
   const double km = robot.distance_m() / 1000.0;
   const std::size_t failures = robot.failures().size();
+  std::uint64_t lidar_scans = 0, lidar_malformed = 0;
+  for (std::size_t unit = 0; unit < lidar_->lidars(); ++unit) {
+    lidar_scans += lidar_->health(unit).scans;
+    lidar_malformed += lidar_->health(unit).decoder.malformed();
+  }
   char buffer[1024];
   std::snprintf(buffer, sizeof buffer,
                 ",\n  \"goal_reached\": %s,\n  \"goals_reached\": %zu,\n  \"goals\": %zu,\n  \"distance_m\": %.3f,"
@@ -129,8 +135,8 @@ std::string SimApp::summary_fields() const {
                 world_info_.goals.size(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
                 robot.max_speed_reached_mps(), failures, km > 0 ? static_cast<double>(failures) / km : 0.0,
-                lidar_->health().scans, lidar_->health().decoder.malformed(), odometry_->malformed(),
-                platform_->dropped_packets(), platform_->lidar_sim().dust_returns());
+                lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
+                platform_->dust_returns());
   text += buffer;
   for (std::size_t i = 0; i < failures; ++i) {
     const Failure& f = robot.failures()[i];

@@ -20,7 +20,7 @@ class SimApp final : public Application {
  public:
   static const std::vector<std::string>& task_names();
 
-  // `header` carries the documents "schedule", "config" (sim.yaml), "world", "robot" and the
+  // `header` carries the documents "schedule", "config" (sim.yaml), "world", "robot", "urdf" and the
   // field seed (in the world document's effective seed).
   SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode);
   ~SimApp() override;

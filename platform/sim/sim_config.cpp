@@ -4,7 +4,6 @@
 
 #include "platform/config/config_reader.hpp"
 #include "platform/config/escalation_config.hpp"
-#include "platform/config/lidar_model_config.hpp"
 
 namespace talus::platform::sim {
 
@@ -23,9 +22,7 @@ SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   c.physics_hz = number(root, "physics_hz", "", 50, 2000);
 
   const YAML::Node lidar = r.map(root, "lidar", "");
-  r.allow_only(lidar, "lidar", {"model", "beams", "lowest_deg", "highest_deg", "rotation_hz", "max_range_m",
-                                "range_noise_m", "dropout", "dust_max_range_m"});
-  c.lidar_model = parse_lidar_model(r, lidar, "lidar");
+  r.allow_only(lidar, "lidar", {"rotation_hz", "max_range_m", "range_noise_m", "dropout", "dust_max_range_m"});
   c.lidar.rotation_hz = number(lidar, "rotation_hz", "lidar", 5, 20);
   c.lidar.max_range_m = number(lidar, "max_range_m", "lidar", 1, 300);
   c.lidar.range_noise_m = number(lidar, "range_noise_m", "lidar", 0, 1);

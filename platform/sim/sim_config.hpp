@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <string>
 
-#include "drivers/lidar_model.hpp"
 #include "platform/sim/lidar_sim.hpp"
 #include "rt/watchdog.hpp"
 
@@ -19,7 +18,6 @@ struct OdometryNoise {
 struct SimConfig {
   std::uint64_t seed = 1;
   double physics_hz = 200;
-  drivers::LidarModel lidar_model = drivers::kVlp16;
   LidarSimConfig lidar;
   OdometryNoise odometry;
   rt::EscalationConfig health;

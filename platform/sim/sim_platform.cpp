@@ -17,22 +17,34 @@ constexpr double kMovingMps = 0.05;
 
 SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed)
     : world_(world),
-      robot_config_(robot),
       robot_(world, robot, world.info().start),
-      lidar_sim_(config.lidar_model, config.lidar, seed),
       odometry_sim_(config.odometry, seed),
       physics_dt_s_(1.0 / config.physics_hz),
       physics_dt_ns_(static_cast<std::int64_t>(1e9 / config.physics_hz)),
-      lidar_queue_(static_cast<std::size_t>(kLidarQueueNs / config.lidar_model.packet_period_ns()) + 1),
       odometry_queue_(kOdometryQueueDatagrams),
       drive_queue_(kDriveQueueCommands),
-      lidar_source_(lidar_queue_),
       odometry_source_(odometry_queue_),
       drive_sink_(*this) {
+  for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
+    lidars_.push_back(std::make_unique<SimulatedLidar>(robot.lidars[unit], config.lidar, seed, unit));
+  }
   path_.reserve(static_cast<std::size_t>(std::max(world.info().time_limit_s, 60.0) * 1e9 / kPathPeriodNs) + 2);
 }
 
+SimPlatform::SimulatedLidar::SimulatedLidar(const LidarMount& mount, const LidarSimConfig& config, std::uint64_t seed,
+                                            std::uint64_t unit)
+    : sim(mount.model, config, seed, unit),
+      base_from_sensor(mount.base_from_sensor),
+      queue(static_cast<std::size_t>(kLidarQueueNs / mount.model.packet_period_ns()) + 1),
+      source(queue) {}
+
 SimPlatform::~SimPlatform() { stop_thread(); }
+
+std::uint64_t SimPlatform::dust_returns() const noexcept {
+  std::uint64_t total = 0;
+  for (const auto& lidar : lidars_) total += lidar->sim.dust_returns();
+  return total;
+}
 
 void SimPlatform::DriveSink::send(const rt::TaskContext&, std::span<const std::byte> bytes) {
   DriveBytes command{};
@@ -41,10 +53,9 @@ void SimPlatform::DriveSink::send(const rt::TaskContext&, std::span<const std::b
   if (!sim_.drive_queue_.push(command)) sim_.dropped_packets_.fetch_add(1, std::memory_order_relaxed);
 }
 
-drivers::RigidTransform SimPlatform::world_from_sensor() const {
+drivers::RigidTransform SimPlatform::world_from_base() const {
   const TruePose& p = robot_.pose();
-  return drivers::RigidTransform::from_pose({p.x_m, p.y_m, p.z_m, p.roll_rad, p.pitch_rad, p.yaw_rad}) *
-         drivers::RigidTransform::from_pose({robot_config_.lidar_x_m, robot_config_.lidar_y_m, robot_config_.lidar_z_m, 0, 0, 0});
+  return drivers::RigidTransform::from_pose({p.x_m, p.y_m, p.z_m, p.roll_rad, p.pitch_rad, p.yaw_rad});
 }
 
 void SimPlatform::advance_to(std::int64_t time_ns) {
@@ -64,11 +75,13 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
     odometry_sim_.update(time_ns_, physics_dt_s_, robot_, world_, [&](const DatagramBytes& d) {
       if (!odometry_queue_.push(d)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
     });
-    while (next_packet_ns_ <= time_ns_) {
-      LidarPacket packet;
-      lidar_sim_.make_packet(next_packet_ns_, world_from_sensor(), world_, packet);
-      if (!lidar_queue_.push(packet)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
-      next_packet_ns_ += lidar_sim_.packet_period_ns();
+    for (const auto& lidar : lidars_) {
+      const drivers::RigidTransform world_from_sensor = world_from_base() * lidar->base_from_sensor;
+      for (; lidar->next_packet_ns <= time_ns_; lidar->next_packet_ns += lidar->sim.packet_period_ns()) {
+        LidarPacket packet;
+        lidar->sim.make_packet(lidar->next_packet_ns, world_from_sensor, world_, packet);
+        if (!lidar->queue.push(packet)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
+      }
     }
     if (time_ns_ >= next_path_ns_ && path_.size() < path_.capacity()) {
       path_.push_back({robot_.pose().x_m, robot_.pose().y_m, std::abs(robot_.speed_mps())});

@@ -36,7 +36,8 @@ class SimPlatform {
   void start_thread();
   void stop_thread();
 
-  rt::LiveSource& lidar() noexcept { return lidar_source_; }
+  // The packets of the robot's lidar `unit` (RobotConfig::lidars order).
+  rt::LiveSource& lidar(std::size_t unit) noexcept { return lidars_[unit]->source; }
   rt::LiveSource& odometry() noexcept { return odometry_source_; }
   rt::LiveSink& drive() noexcept { return drive_sink_; }
 
@@ -49,7 +50,8 @@ class SimPlatform {
   std::size_t goals_reached() const noexcept { return goals_reached_; }
   static constexpr double kGoalRadiusM = 1.0;
   std::uint64_t dropped_packets() const noexcept { return dropped_packets_.load(std::memory_order_relaxed); }
-  const LidarSim& lidar_sim() const noexcept { return lidar_sim_; }
+  // Spurious dust echoes over every lidar.
+  std::uint64_t dust_returns() const noexcept;
 
  private:
   using LidarPacket = std::array<std::byte, drivers::kVelodyneDataBytes>;
@@ -80,25 +82,31 @@ class SimPlatform {
     SimPlatform& sim_;
   };
 
-  drivers::RigidTransform world_from_sensor() const;
+  // One lidar on the robot: its simulation, its mount, its packets on their way to ingest.
+  struct SimulatedLidar {
+    SimulatedLidar(const LidarMount& mount, const LidarSimConfig& config, std::uint64_t seed, std::uint64_t unit);
+    LidarSim sim;
+    drivers::RigidTransform base_from_sensor;
+    rt::SpscQueue<LidarPacket> queue;
+    QueueSource<LidarPacket, drivers::kVelodyneDataBytes> source;
+    std::int64_t next_packet_ns = 0;
+  };
+
+  drivers::RigidTransform world_from_base() const;
 
   const World& world_;
-  RobotConfig robot_config_;
   RobotSim robot_;
-  LidarSim lidar_sim_;
+  std::vector<std::unique_ptr<SimulatedLidar>> lidars_;
   OdometrySim odometry_sim_;
   double physics_dt_s_;
   std::int64_t physics_dt_ns_;
   std::int64_t time_ns_ = 0;
-  std::int64_t next_packet_ns_ = 0;
   std::int64_t next_path_ns_ = 0;
   double moving_time_s_ = 0;
   std::size_t goals_reached_ = 0;
   BodyCommand command_;
-  rt::SpscQueue<LidarPacket> lidar_queue_;
   rt::SpscQueue<DatagramBytes> odometry_queue_;
   rt::SpscQueue<DriveBytes> drive_queue_;
-  QueueSource<LidarPacket, drivers::kVelodyneDataBytes> lidar_source_;
   QueueSource<DatagramBytes, drivers::kOdometryDatagramBytes> odometry_source_;
   DriveSink drive_sink_;
   std::vector<PathPoint> path_;

@@ -6,6 +6,7 @@
 #include "platform/cli/sessions.hpp"
 #include "platform/config/config_reader.hpp"
 #include "platform/config/named_config.hpp"
+#include "platform/robot/robot_config.hpp"
 
 namespace talus::testing {
 
@@ -25,9 +26,10 @@ inline int record_sim(const std::string& dir, const std::string& world, const st
   const std::string sim_file = sim_config.empty() ? config + "sim.yaml" : sim_config;
   r.header.add("config", sim_file, read_text(sim_file));
   const std::string world_file = platform::resolve_named_config("worlds", world, "--world");
-  const std::string robot_file = platform::resolve_named_config("robots", robot, "--platform");
+  const auto robot_files = platform::read_robot_files(platform::resolve_named_config("robots", robot, "--platform"));
   r.header.add("world", world_file, read_text(world_file));
-  r.header.add("robot", robot_file, read_text(robot_file));
+  r.header.add("robot", robot_files.yaml_file, robot_files.yaml_text);
+  r.header.add("urdf", robot_files.urdf_file, robot_files.urdf_text);
   r.out_dir = dir;
   r.duration_s = duration_s;
   r.verify_after = verify_after;

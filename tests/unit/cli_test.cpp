@@ -87,3 +87,49 @@ TEST(Cli, DemoRecordsVerifiesAndSummarises) {
 }
 
 }  // namespace
+
+namespace {
+
+// DESIGN.md §9: real inputs live outside the repository (TALUS_DATA_DIR overrides).
+std::string data_file(const std::string& relative) {
+  const char* env = std::getenv("TALUS_DATA_DIR");
+  return (env != nullptr && *env != '\0' ? std::string(env) : std::string(TALUS_DEFAULT_DATA_DIR)) + "/" + relative;
+}
+
+TEST(Cli, RobotInfoPrintsTheDerivedModel) {
+  const Result husky = talus("robot-info --robot husky");
+  EXPECT_EQ(husky.exit_code, 0) << husky.output;
+  EXPECT_NE(husky.output.find("footprint: 0.990 x 0.670 m"), std::string::npos) << husky.output;
+  EXPECT_NE(husky.output.find("ground clearance: 0.130 m"), std::string::npos) << husky.output;
+  EXPECT_NE(husky.output.find("velodyne       xyz (0.000, 0.000, 0.550)"), std::string::npos) << husky.output;
+  EXPECT_EQ(talus("robot-info").exit_code, 2);
+}
+
+TEST(Cli, RobotInfoOnTheRealDescriptions) {
+  const std::string published = data_file("urdf/husky_as_published.urdf");
+  const std::string racecar = data_file("urdf/racecar.urdf");
+  if (!std::ifstream(published) || !std::ifstream(racecar)) GTEST_SKIP() << "real data absent: " << published;
+  // The file as distributed, its xacro substitution unexpanded, stops start-up.
+  const Result bad = talus("robot-info --urdf " + published);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find(published + ":97: joint imu_joint: origin xyz: '$(optenv"), std::string::npos) << bad.output;
+  // So does a mission whose robot names it.
+  const std::string robot = ::testing::TempDir() + "husky-as-published.yaml";
+  std::ofstream(robot) << "name: husky\nkind: skid_steer\nurdf: " << published
+                       << "\nlidars:\n  - {frame: base_link, model: vlp16}\nlimits: {max_speed_mps: 1, max_accel_mps2: 1, "
+                          "max_yaw_rate_degps: 90, max_tilt_deg: 25, max_step_m: 0.1, min_turn_radius_m: 0}\n";
+  const Result sim = talus("sim --platform " + robot + " --out " + ::testing::TempDir() + "husky-as-published");
+  EXPECT_EQ(sim.exit_code, 2) << sim.output;
+  EXPECT_NE(sim.output.find(published + ":97: joint imu_joint"), std::string::npos) << sim.output;
+  // The racecar has no chassis collision: its YAML's body box, and the message says so.
+  const std::string yaml = std::string(TALUS_SOURCE_DIR) + "/tests/robots/racecar.yaml";
+  const Result car = talus("robot-info --urdf " + racecar + " --robot " + yaml);
+  EXPECT_EQ(car.exit_code, 0) << car.output;
+  EXPECT_NE(car.output.find("note: no collision geometry on the chassis (base_link): the footprint comes from " + yaml +
+                            ":9"),
+            std::string::npos)
+      << car.output;
+  EXPECT_NE(car.output.find("footprint: 0.500 x 0.300 m"), std::string::npos) << car.output;
+}
+
+}  // namespace

@@ -54,7 +54,7 @@ std::uint32_t lidar_digest(const std::string& log_path) {
   std::string error;
   const auto header = talus::platform::read_run_header(log_path, error);
   EXPECT_TRUE(header) << error;
-  const std::size_t at = header->stream_table.find("=input lidar lidar_ingest");
+  const std::size_t at = header->stream_table.find("=input lidar/velodyne lidar_ingest");
   const auto stream = static_cast<std::uint16_t>(std::stoul(header->stream_table.substr(header->stream_table.rfind("stream.", at) + 7)));
   talus::rt::log::LogReader reader;
   reader.open(log_path);
@@ -75,20 +75,37 @@ TEST(SimScenario, SameSeedSameSensorDataDifferentSeedDifferentNoise) {
 }
 
 TEST(SimScenario, A128BeamLidarRunsClosedLoopAndReplaysBitForBit) {
-  // config/sim.yaml with its VLP-16 swapped for a 128-beam lidar; record_sim verifies
-  // the replay after recording and fails the run when it diverges.
+  // The Husky with its VLP-16 swapped for a 128-beam lidar; record_sim verifies the
+  // replay after recording and fails the run when it diverges.
   const std::string dir = fresh_dir("sim-nbeam");
-  std::string text = read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml");
-  const std::size_t at = text.find("  model: vlp16");
-  text.replace(at, text.find('\n', at) + 1 - at, "  model: nbeam\n  beams: 128\n  lowest_deg: -25\n  highest_deg: 15\n");
-  const std::string config = dir + "-sim.yaml";
-  std::ofstream(config) << text;
-  ASSERT_EQ(record_sim(dir, "rough", "husky", 0, 2.0, true, config), 0);
+  const std::string robots = std::string(TALUS_SOURCE_DIR) + "/config/robots/";
+  std::string text = read_text(robots + "husky.yaml");
+  const std::size_t model = text.find("model: vlp16");
+  text.replace(model, 12, "model: nbeam, beams: 128, lowest_deg: -25, highest_deg: 15");
+  const std::size_t urdf = text.find("urdf: husky.urdf");
+  text.replace(urdf, 16, "urdf: " + robots + "husky.urdf");
+  const std::string robot = dir + "-husky128.yaml";
+  std::ofstream(robot) << text;
+  ASSERT_EQ(record_sim(dir, "rough", robot, 0, 2.0, true), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0);
   EXPECT_EQ(summary_number(summary, "lidar_malformed_packets"), 0.0);
   // 10 Hz for 2 s: the first scan starts mid-turn and is not counted until its cut.
   EXPECT_GE(summary_number(summary, "lidar_scans"), 19.0);
+}
+
+TEST(SimScenario, TwoLidarsOnTheTelemaxEachRecordTheirOwnStream) {
+  const std::string dir = fresh_dir("sim-two-lidars");
+  ASSERT_EQ(record_sim(dir, "stairs", "telemax", 0, 2.0, true), 0);
+  std::string error;
+  const auto header = talus::platform::read_run_header(dir + "/run.tlog", error);
+  ASSERT_TRUE(header) << error;
+  EXPECT_NE(header->stream_table.find("=input lidar/top_lidar lidar_ingest"), std::string::npos);
+  EXPECT_NE(header->stream_table.find("=input lidar/front_lidar lidar_ingest"), std::string::npos);
+  const std::string summary = read_text(dir + "/summary.json");
+  // Two sensors at 10 Hz for 2 s.
+  EXPECT_GE(summary_number(summary, "lidar_scans"), 38.0);
+  EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0);
 }
 
 TEST(SimScenario, UnknownWorldNameListsTheBuiltInOnes) {
