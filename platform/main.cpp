@@ -1,10 +1,10 @@
 // talus: the navigation executive's single executable. Subcommands select what runs.
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "platform/cli/command_line.hpp"
 #include "platform/cli/sessions.hpp"
+#include "platform/cli/subcommands.hpp"
 #include "platform/config/config_reader.hpp"
 #include "platform/config/named_config.hpp"
 #include "platform/robot/robot_config.hpp"
@@ -144,33 +144,17 @@ int robot_info_command(int argc, char** argv) {
   return 0;
 }
 
+int version_command(int, char**) {
+  std::printf("talus %s (build %s)\n", talus::platform::kVersion, talus::platform::kBuildId);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    std::fputs(kUsage, argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
-  const std::string command = argv[1];
-  if (command == "--version") {
-    std::printf("talus %s (build %s)\n", talus::platform::kVersion, talus::platform::kBuildId);
-    return 0;
-  }
-  try {
-    if (command == "demo") return demo_command(argc - 2, argv + 2);
-    if (command == "replay") return replay_command(argc - 2, argv + 2);
-    if (command == "robot-info") return robot_info_command(argc - 2, argv + 2);
-    if (command == "sim") return sim_command(argc - 2, argv + 2);
-    std::fprintf(stderr, "talus: unknown command '%s'\n\n%s", command.c_str(), kUsage);
-    return 2;
-  } catch (const talus::platform::cli::UsageError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const talus::platform::ConfigException& e) {
-    std::fprintf(stderr, "talus: configuration rejected: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "talus: %s\n", e.what());
-    return 1;
-  }
+  static constexpr talus::platform::cli::Subcommand kCommands[] = {
+      {"demo", demo_command},       {"replay", replay_command}, {"robot-info", robot_info_command},
+      {"sim", sim_command},         {"--version", version_command},
+  };
+  return talus::platform::cli::run_subcommands("talus", kUsage, kCommands, argc, argv);
 }

@@ -1,0 +1,200 @@
+// Line-fit ground segmentation: analytic terrain labelled as it is (a plane at the sensor's
+// height, a gentle slope, a box, a wall, a steep ramp), its scoring against SemanticKITTI
+// class ids, the real labelled KITTI scan, and no allocation per scan.
+#include "nav/ground_segmentation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <numbers>
+#include <vector>
+
+#include "../support/run_command.hpp"
+#include "drivers/kitti_bin.hpp"
+#include "drivers_test_support.hpp"
+#include "rt/allocation_counter.hpp"
+#include "tools/eval/ground_score.hpp"
+
+namespace talus::nav {
+namespace {
+
+struct Point {
+  float x_m, y_m, z_m;
+};
+
+// A ring scan like a 32-beam lidar's at `height` above terrain `z(x, y)`: each ray meets
+// the terrain where it first dips below it (marching in 2 cm steps).
+template <class Terrain>
+std::vector<Point> ring_scan(double height_m, Terrain z) {
+  std::vector<Point> points;
+  for (int beam = 0; beam < 32; ++beam) {
+    const double elevation = (-25.0 + 0.75 * beam) * std::numbers::pi / 180.0;
+    for (int a = 0; a < 900; ++a) {
+      const double azimuth = 2 * std::numbers::pi * a / 900;
+      const double dx = std::cos(elevation) * std::cos(azimuth), dy = std::cos(elevation) * std::sin(azimuth);
+      const double dz = std::sin(elevation);
+      for (double t = 0.5; t < 60.0; t += 0.02) {
+        const double x = t * dx, y = t * dy, h = t * dz;  // sensor frame: ground near -height_m
+        if (h <= z(x, y) - height_m) {
+          points.push_back({static_cast<float>(x), static_cast<float>(y), static_cast<float>(h)});
+          break;
+        }
+      }
+    }
+  }
+  return points;
+}
+
+std::vector<GroundLabel> label_all(GroundSegmentation& segmentation, const std::vector<Point>& points) {
+  std::vector<GroundLabel> labels(points.size());
+  segmentation.label(std::span<const Point>(points), std::span(labels));
+  return labels;
+}
+
+GroundSegmentationConfig config_at(double height_m) {
+  GroundSegmentationConfig config;
+  config.sensor_height_m = height_m;
+  return config;
+}
+
+TEST(GroundSegmentation, FlatGroundIsGroundAndABoxOnItIsNot) {
+  // A 0.6 m box 6-8 m ahead, 2 m wide.
+  const auto terrain = [](double x, double y) { return x > 6 && x < 8 && std::abs(y) < 1 ? 0.6 : 0.0; };
+  const auto points = ring_scan(1.0, terrain);
+  GroundSegmentation segmentation(config_at(1.0));
+  const auto labels = label_all(segmentation, points);
+  std::size_t box_points = 0, ground_points = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // Ground is what the platform steps over: the floor, and the box's face up to 0.10 m.
+    const float height = points[i].z_m + 1.0f;
+    if (height > 0.11f) {
+      ++box_points;
+      EXPECT_EQ(labels[i], GroundLabel::kObstacle) << points[i].x_m << " " << points[i].y_m << " " << points[i].z_m;
+    } else if (height < 0.09f) {
+      ++ground_points;
+      EXPECT_EQ(labels[i], GroundLabel::kGround) << points[i].x_m << " " << points[i].y_m << " " << points[i].z_m;
+    }
+  }
+  EXPECT_GT(box_points, 200u);
+  EXPECT_GT(ground_points, 10000u);
+  // The ground line under the sensor is the plane 1 m down.
+  EXPECT_NEAR(segmentation.ground_z(0, 5.0f), -1.0f, 0.01f);
+}
+
+TEST(GroundSegmentation, AGentleSlopeIsGroundASteepWallIsNot) {
+  // Rising 8 % ahead (below max_slope 0.15); a 2 m wall 20 m behind.
+  const auto terrain = [](double x, double) { return x > 0 ? 0.08 * x : (x < -20 ? 2.0 : 0.0); };
+  const auto points = ring_scan(1.2, terrain);
+  GroundSegmentation segmentation(config_at(1.2));
+  const auto labels = label_all(segmentation, points);
+  std::size_t slope_ground = 0, slope_points = 0, wall_ground = 0, wall_points = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].x_m > 1 && points[i].x_m < 25 && std::abs(points[i].y_m) < 5) {
+      ++slope_points;
+      slope_ground += labels[i] == GroundLabel::kGround;
+    }
+    // Face on. Seen edge-on, far out along a segment, the prototypes of a wall's foot climb
+    // a few centimetres a bin and read as a slope: a limit of fitting lines per segment.
+    if (points[i].x_m < -20.0f && std::abs(points[i].y_m) < 10 && points[i].z_m > -1.2f + 0.3f) {
+      ++wall_points;
+      wall_ground += labels[i] == GroundLabel::kGround;
+
+    }
+  }
+  ASSERT_GT(slope_points, 1000u);
+  ASSERT_GT(wall_points, 100u);
+  EXPECT_EQ(slope_ground, slope_points);
+  EXPECT_EQ(wall_ground, 0u);
+}
+
+TEST(GroundSegmentation, ARampSteeperThanTheLimitIsObstacle) {
+  // A 30 % ramp from 5 m to 10 m ahead, 4 m wide.
+  const auto terrain = [](double x, double y) { return x > 5 && x < 10 && std::abs(y) < 2 ? 0.3 * (x - 5) : 0.0; };
+  const auto points = ring_scan(1.0, terrain);
+  GroundSegmentation segmentation(config_at(1.0));
+  const auto labels = label_all(segmentation, points);
+  std::size_t ramp_points = 0, ramp_ground = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    // On the ramp's upper part, well clear of its foot, and face on (see above).
+    if (points[i].z_m > -1.0f + 0.4f && points[i].x_m < 10 && std::abs(points[i].y_m) < 1.5f) {
+      ++ramp_points;
+      ramp_ground += labels[i] == GroundLabel::kGround;
+    }
+  }
+  ASSERT_GT(ramp_points, 100u);
+  EXPECT_EQ(ramp_ground, 0u);
+}
+
+TEST(GroundSegmentation, PointsOutOfRangeOrNotFiniteAreUnknown) {
+  std::vector<Point> points = {{100.0f, 0.0f, -1.0f}, {NAN, 0.0f, 0.0f}, {0.0f, INFINITY, 0.0f}};
+  GroundSegmentation segmentation(config_at(1.0));
+  for (const GroundLabel label : label_all(segmentation, points)) EXPECT_EQ(label, GroundLabel::kUnknown);
+}
+
+TEST(GroundSegmentation, LabellingAScanAllocatesNothing) {
+  const auto points = ring_scan(1.0, [](double, double) { return 0.0; });
+  GroundSegmentation segmentation(config_at(1.0));
+  std::vector<GroundLabel> labels(points.size());
+  const std::uint64_t before = rt::allocation_counter::count();
+  rt::allocation_counter::arm();
+  segmentation.label(std::span<const Point>(points), std::span(labels));
+  rt::allocation_counter::disarm();
+  EXPECT_EQ(rt::allocation_counter::count(), before);
+}
+
+TEST(GroundScore, CountsEachCaseAndSkipsUnlabelled) {
+  using L = GroundLabel;
+  const std::vector<L> labels = {L::kGround, L::kGround, L::kObstacle, L::kUnknown, L::kObstacle, L::kGround};
+  const std::vector<std::uint16_t> classes = {40, 10, 72, 48, 50, 0};
+  const eval::GroundScore s = eval::score_ground(labels, classes);
+  EXPECT_EQ(s.true_positives, 1u);   // road as ground
+  EXPECT_EQ(s.false_positives, 1u);  // a car as ground
+  EXPECT_EQ(s.false_negatives, 2u);  // terrain as obstacle, sidewalk left unknown
+  EXPECT_EQ(s.true_negatives, 1u);   // a building as obstacle
+  EXPECT_EQ(s.not_scored, 1u);       // unlabelled
+  EXPECT_DOUBLE_EQ(s.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(s.recall(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.f1(), 0.4);
+}
+
+// Regression bound on the one labelled scan (BENCHMARKS.md has the figures).
+TEST(GroundSegmentationRealScan, KittiScanScoresAsRecorded) {
+  TALUS_REQUIRE_DATA_FILE(bin, "kitti/semantic_000000.bin");
+  TALUS_REQUIRE_DATA_FILE(label, "kitti/semantic_000000.label");
+  std::string error;
+  const auto cloud = drivers::read_kitti_bin(bin, error);
+  ASSERT_TRUE(cloud) << error;
+  const auto classes = eval::read_semantic_kitti_labels(label, error);
+  ASSERT_TRUE(classes) << error;
+  ASSERT_EQ(classes->size(), 122'626u);
+  ASSERT_EQ(classes->size(), cloud->points.size());
+  GroundSegmentation segmentation(GroundSegmentationConfig{});
+  std::vector<GroundLabel> labels(cloud->points.size());
+  segmentation.label(std::span<const drivers::CloudPoint>(cloud->points), std::span(labels));
+  const eval::GroundScore s = eval::score_ground(labels, *classes);
+  EXPECT_EQ(s.not_scored, 918u);
+  EXPECT_EQ(s.true_positives, 48'978u);
+  EXPECT_EQ(s.false_positives, 3'713u);
+  EXPECT_EQ(s.false_negatives, 1'218u);
+  EXPECT_GT(s.f1(), 0.95);
+}
+
+TEST(TalusEvalGround, ScoresADirectoryAndEndsWithJson) {
+  TALUS_REQUIRE_DATA_FILE(bin, "kitti/semantic_000000.bin");
+  const std::string tool = std::string(TALUS_BINARY_DIR) + "/talus-eval ground ";
+  const auto dir = std::filesystem::path(bin).parent_path().string();
+  const auto run = testing::run_command(tool + "--dir " + dir + " --repeat 1");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
+  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9295, \"recall\": 0.9757, \"f1\": 0.9521, ", 0), 0u) << last;
+  // A label file that does not match its scan is refused with exit code 2.
+  const auto mismatch = testing::run_command(tool + "--bin " + bin + " --label " + bin);
+  EXPECT_EQ(mismatch.exit_code, 2);
+  EXPECT_NE(mismatch.output.find("labels for 122626 points"), std::string::npos) << mismatch.output;
+  EXPECT_EQ(testing::run_command(tool).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace talus::nav
