@@ -9,8 +9,8 @@
 fifo_priority_max: 80
 
 rate_groups:
-  - name: sensing          # 100 Hz: drain the lidar and odometry ports
-    period_us: 10000
+  - name: sensing          # 50 Hz: drain the lidar and odometry ports, then (at 10 Hz) see
+    period_us: 20000
     cpu: 1
   - name: control          # 50 Hz: drive commands
     period_us: 20000
@@ -22,12 +22,18 @@ rate_groups:
 tasks:
   - name: odometry_ingest  # decodes odometry datagrams; its poses de-skew the scans
     group: sensing
-    budget_us: 500
+    budget_us: 1000
     order: 0
-  - name: lidar_ingest     # VLP-16 packets -> decoder -> de-skewed scans
+  - name: lidar_ingest     # lidar packets -> decoder -> de-skewed scans
     group: sensing
-    budget_us: 5000
+    budget_us: 3000
     order: 1
+  - name: short_range      # the latest scans -> ground segmentation -> settling -> costmap
+    group: sensing
+    divisor: 5             # 10 Hz, the scans' rate
+    offset: 2
+    budget_us: 14000
+    order: 2
   - name: drive            # body velocity commands to the drive interface
     group: control
     budget_us: 1000

@@ -6,9 +6,9 @@
 
 namespace talus::nav {
 
-inline constexpr std::uint8_t kMaxTraversableCost = 252;
-inline constexpr std::uint8_t kLethal = 254;
-inline constexpr std::uint8_t kUnknown = 255;
+inline constexpr std::uint8_t kCostMaxTraversable = 252;
+inline constexpr std::uint8_t kCostLethal = 254;
+inline constexpr std::uint8_t kCostUnknown = 255;
 
 enum Reason : std::uint8_t {
   kReasonNone = 0,
@@ -20,7 +20,7 @@ enum Reason : std::uint8_t {
 };
 
 struct CellCost {
-  std::uint8_t cost = kUnknown;
+  std::uint8_t cost = kCostUnknown;
   std::uint8_t reasons = kReasonUnknown;
   bool operator==(const CellCost&) const = default;
 };

@@ -52,6 +52,7 @@ GroundSegmentation::GroundSegmentation(const GroundSegmentationConfig& config)
       bins_per_m_(1.0 / config.bin_m),
       point_cell_(config.max_points),
       point_range_(config.max_points),
+      point_height_(config.max_points),
       lowest_z_(config.segments * bins_),
       lowest_r_(config.segments * bins_),
       line_slope_(config.segments * bins_),

@@ -52,6 +52,9 @@ class GroundSegmentation {
 
   const GroundSegmentationConfig& config() const noexcept { return config_; }
   std::size_t bins() const noexcept { return bins_; }
+  // After label(): point i's height above its ground line (i < max_points), NaN for an
+  // unknown point.
+  float height_above_ground(std::size_t i) const noexcept { return point_height_[i]; }
   // After label(): the ground height at range `range_m` in segment `segment` by its
   // ground line there, NaN where it has none.
   float ground_z(std::size_t segment, float range_m) const noexcept;
@@ -68,6 +71,7 @@ class GroundSegmentation {
   double bins_per_m_;
   std::vector<std::uint32_t> point_cell_;  // per point of the scan (up to max_points)
   std::vector<float> point_range_;
+  std::vector<float> point_height_;
   std::vector<float> lowest_z_;   // per cell; +inf when empty
   std::vector<float> lowest_r_;   // range of that lowest point
   // Per cell, the ground line covering it: z = slope * range + offset; NaN slope: none.
@@ -106,12 +110,14 @@ void GroundSegmentation::label(std::span<const P> points, std::span<GroundLabel>
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::uint32_t cell = kNoCell;
     float range = 0;
-    if (!locate(i, cell, range) || std::isnan(line_slope_[cell])) {
+    float height = std::numeric_limits<float>::quiet_NaN();
+    if (locate(i, cell, range) && !std::isnan(line_slope_[cell])) {
+      height = points[i].z_m - (line_slope_[cell] * range + line_offset_[cell]);
+      labels[i] = height <= above && height >= -below ? GroundLabel::kGround : GroundLabel::kObstacle;
+    } else {
       labels[i] = GroundLabel::kUnknown;
-      continue;
     }
-    const float height = points[i].z_m - (line_slope_[cell] * range + line_offset_[cell]);
-    labels[i] = height <= above && height >= -below ? GroundLabel::kGround : GroundLabel::kObstacle;
+    if (i < point_height_.size()) point_height_[i] = height;
   }
 }
 

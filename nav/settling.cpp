@@ -125,7 +125,7 @@ SettledPose Settler::settle_cells(const Tables& t, const CellRect& footprint, do
 
 CellCost Settler::judge(SettledPose& pose) const noexcept {
   if (pose.ground_points == 0 && pose.body_points == 0 && pose.surround_points < config_.min_support_points) {
-    return {kUnknown, kReasonUnknown};
+    return {kCostUnknown, kReasonUnknown};
   }
   std::uint8_t reasons = kReasonNone;
   if (pose.weakest_support < config_.min_support_points || !pose.plane.valid) reasons |= kReasonNegative;
@@ -135,10 +135,10 @@ CellCost Settler::judge(SettledPose& pose) const noexcept {
     if (pose.tilt_rad > config_.max_tilt_rad) reasons |= kReasonSlope;
     if (pose.plane.rms_m > rough_limit_m) reasons |= kReasonRoughness;
   }
-  if (reasons != kReasonNone) return {kLethal, reasons};
+  if (reasons != kReasonNone) return {kCostLethal, reasons};
   const double tilt = pose.tilt_rad / config_.max_tilt_rad, rough = pose.plane.rms_m / rough_limit_m;
   if (rough > 0.5) reasons |= kReasonRoughness;
-  return {static_cast<std::uint8_t>(std::lround(kMaxTraversableCost * std::clamp(std::max(tilt, rough), 0.0, 1.0))),
+  return {static_cast<std::uint8_t>(std::lround(kCostMaxTraversable * std::clamp(std::max(tilt, rough), 0.0, 1.0))),
           reasons};
 }
 

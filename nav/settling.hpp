@@ -76,7 +76,7 @@ class Settler {
   SettledPose settle(double x, double y, std::size_t heading) const noexcept;
   // Every cell of the robot-aligned grid within the inscribed disc (the short range) at
   // every heading: out[cell * kHeadings + h], cells row by row (y outer); cells outside
-  // the disc are kUnknown. `out` holds cells_per_side^2 * kHeadings entries.
+  // the disc are kCostUnknown. `out` holds cells_per_side^2 * kHeadings entries.
   void settle_all(std::span<CellCost> out) const noexcept;
 
   const SettlingConfig& config() const noexcept { return config_; }

@@ -88,6 +88,7 @@ int sim_command(int argc, char** argv) {
                   {"--realtime", "", "pace the run in real time on SCHED_FIFO rate groups"},
                   {"--duration-s", "S", "stop after S seconds of simulated time"},
                   {"--sim-config", "FILE", "sensor and physics configuration (default config/sim.yaml)"},
+                  {"--navigation", "FILE", "the navigation stack's knobs (default config/navigation.yaml)"},
                   {"--schedule", "FILE", "task table (default config/schedule.yaml)"},
                   {"--no-verify", "", "skip the replay verification after recording"}});
   if (!cl.parse(argc, argv)) return 0;
@@ -99,6 +100,7 @@ int sim_command(int argc, char** argv) {
       resolve_named_config("robots", cl.value_or("--platform", "husky"), "--platform"));
   const auto config = ConfigReader::from_file(cl.value_or("--sim-config", default_config("sim.yaml")));
   const auto schedule = ConfigReader::from_file(cl.value_or("--schedule", default_config("schedule.yaml")));
+  const auto navigation = ConfigReader::from_file(cl.value_or("--navigation", default_config("navigation.yaml")));
 
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
   request.header.add("schedule", schedule.file(), schedule.text());
@@ -106,6 +108,7 @@ int sim_command(int argc, char** argv) {
   request.header.add("world", world.file(), world.text());
   request.header.add("robot", robot.yaml_file, robot.yaml_text);
   request.header.add("urdf", robot.urdf_file, robot.urdf_text);
+  request.header.add("navigation", navigation.file(), navigation.text());
   return talus::platform::cli::record_run(request);
 }
 

@@ -7,6 +7,7 @@ base_link: base_link
 lidars:                      # each a URDF link; its mount comes from the joint chain
   - {frame: top_lidar, model: vlp16}
   - {frame: front_lidar, model: vlp16}
+settling: stair             # tracks bridge steps: judge the contact envelopes, not the mean plane
 limits:
   max_speed_mps: 1.1
   max_accel_mps2: 0.8

@@ -54,7 +54,7 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
                                const std::string& urdf_text, const std::string& urdf_file) {
   const ConfigReader r(yaml_text, yaml_file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits"});
+  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits", "settling"});
   RobotConfig c;
   c.text = yaml_text;
   c.file = yaml_file;
@@ -97,6 +97,12 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
     c.lidars.push_back({frame, parse_lidar_model(r, lidar, path), {}});
     options.sensor_frames.push_back({frame, where(r, lidar["frame"])});
   }
+
+  const auto settling = r.optional<std::string>(root, "settling", "", "average");
+  if (settling != "average" && settling != "stair") {
+    r.fail(root["settling"], "settling", "'" + settling + "' is not average or stair");
+  }
+  c.stair_mode = settling == "stair";
 
   const YAML::Node limits = r.map(root, "limits", "");
   r.allow_only(limits, "limits", {"max_speed_mps", "max_accel_mps2", "max_yaw_rate_degps", "max_tilt_deg",

@@ -30,6 +30,7 @@ struct RobotConfig {
   double wheel_radius_m = 0, track_width_m = 0, wheelbase_m = 0;
   double max_speed_mps = 0, max_accel_mps2 = 0, max_yaw_rate_radps = 0;
   double max_tilt_rad = 0, max_step_m = 0, min_turn_radius_m = 0;
+  bool stair_mode = false;  // settle on the contact envelopes (nav/settling.hpp): tracks on stairs
   std::string text;  // the YAML as written, for log headers
   std::string file;
 };

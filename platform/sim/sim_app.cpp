@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "platform/config/navigation_config.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
 #include "platform/sim/world/hazard_export.hpp"
@@ -31,7 +32,8 @@ std::string json_string(const char* text) {
 }  // namespace
 
 const std::vector<std::string>& SimApp::task_names() {
-  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "drive", rt::HealthTask::kName};
+  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "short_range", "drive",
+                                                 rt::HealthTask::kName};
   return names;
 }
 
@@ -42,8 +44,10 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   const RunDocument& world = header.document("world");
   const RunDocument& robot = header.document("robot");
   const RunDocument& urdf = header.document("urdf");
+  const RunDocument& navigation = header.document("navigation");
   schedule_ = load_validated_schedule(table.text, table.file, task_names());
   require_chain(schedule_, table.file, "odometry_ingest", "lidar_ingest");
+  require_chain(schedule_, table.file, "lidar_ingest", "short_range");
   config_ = parse_sim_config(config.text, config.file);
   robot_ = parse_robot_config(robot.text, robot.file, urdf.text, urdf.file);
   const std::uint64_t seed = header.seed != 0 ? header.seed : config_.seed;
@@ -62,6 +66,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   std::vector<rt::LiveSource*> lidar_sources;
   for (std::size_t unit = 0; live && unit < robot_.lidars.size(); ++unit) lidar_sources.push_back(&platform_->lidar(unit));
   lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, lidar_period_ns, *odometry_, lidar_sources);
+  short_range_ = std::make_unique<ShortRangeTask>(
+      journal, parse_short_range_config(navigation.text, navigation.file, robot_), *lidar_, *odometry_);
   std::vector<nav::RoutePoint> route;
   for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
   drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
@@ -75,6 +81,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   executive_ = std::make_unique<rt::Executive>(
       schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
                                                      {"lidar_ingest", lidar_.get()},
+                                                     {"short_range", short_range_.get()},
                                                      {"drive", drive_.get()},
                                                      {rt::HealthTask::kName, health_.get()}}));
   health_->attach(*executive_);

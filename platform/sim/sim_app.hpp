@@ -9,6 +9,7 @@
 #include "platform/application.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/navigation_tasks.hpp"
+#include "platform/sim/short_range_task.hpp"
 #include "platform/sim/sim_config.hpp"
 #include "platform/sim/sim_platform.hpp"
 #include "platform/sim/world.hpp"
@@ -20,7 +21,7 @@ class SimApp final : public Application {
  public:
   static const std::vector<std::string>& task_names();
 
-  // `header` carries the documents "schedule", "config" (sim.yaml), "world", "robot", "urdf" and the
+  // `header` carries the documents "schedule", "config" (sim.yaml), "world", "robot", "urdf", "navigation" and the
   // field seed (in the world document's effective seed).
   SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode);
   ~SimApp() override;
@@ -44,6 +45,7 @@ class SimApp final : public Application {
   std::unique_ptr<SimPlatform> platform_;  // null under replay
   std::unique_ptr<OdometryIngestTask> odometry_;
   std::unique_ptr<LidarIngestTask> lidar_;
+  std::unique_ptr<ShortRangeTask> short_range_;
   std::unique_ptr<DriveTask> drive_;
   std::unique_ptr<rt::HealthTask> health_;
   std::unique_ptr<rt::Executive> executive_;

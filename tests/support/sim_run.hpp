@@ -30,6 +30,7 @@ inline int record_sim(const std::string& dir, const std::string& world, const st
   r.header.add("world", world_file, read_text(world_file));
   r.header.add("robot", robot_files.yaml_file, robot_files.yaml_text);
   r.header.add("urdf", robot_files.urdf_file, robot_files.urdf_text);
+  r.header.add("navigation", config + "navigation.yaml", read_text(config + "navigation.yaml"));
   r.out_dir = dir;
   r.duration_s = duration_s;
   r.verify_after = verify_after;

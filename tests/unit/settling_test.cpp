@@ -106,7 +106,7 @@ TEST(Settling, APlaneAtAKnownSlopeGivesThatSlopeAtEveryHeading) {
   for (std::size_t h = 0; h < kHeadings; ++h) {
     const SettledPose pose = steep.settle(-3.0, 2.0, h);
     EXPECT_NEAR(pose.tilt_rad, 30 * kDeg, 1e-6) << h;
-    EXPECT_EQ(pose.cost, (CellCost{kLethal, kReasonSlope})) << h;
+    EXPECT_EQ(pose.cost, (CellCost{kCostLethal, kReasonSlope})) << h;
   }
 }
 
@@ -120,14 +120,14 @@ TEST(Settling, ABoxUnderTheBellyIsFoundAtTheCellsWhoseFootprintCoversIt) {
   }
   settler.build();
   // Heading 0: the footprint reaches 0.5 m fore and aft of its centre, 0.3 m to the sides.
-  EXPECT_EQ(settler.settle(3.0, 0.0, 0).cost, (CellCost{kLethal, kReasonStep}));
-  EXPECT_EQ(settler.settle(3.6, 0.0, 0).cost, (CellCost{kLethal, kReasonStep}));   // the box under its rear
+  EXPECT_EQ(settler.settle(3.0, 0.0, 0).cost, (CellCost{kCostLethal, kReasonStep}));
+  EXPECT_EQ(settler.settle(3.6, 0.0, 0).cost, (CellCost{kCostLethal, kReasonStep}));   // the box under its rear
   EXPECT_EQ(settler.settle(3.7, 0.0, 0).cost, (CellCost{0, kReasonNone}));          // clear of it
-  EXPECT_EQ(settler.settle(3.0, 0.4, 0).cost, (CellCost{kLethal, kReasonStep}));   // under its side
+  EXPECT_EQ(settler.settle(3.0, 0.4, 0).cost, (CellCost{kCostLethal, kReasonStep}));   // under its side
   EXPECT_EQ(settler.settle(3.0, 0.5, 0).cost, (CellCost{0, kReasonNone}));
   // Heading 90°: the footprint is turned, so 0.4 m to the side now covers the box.
   EXPECT_EQ(settler.settle(3.6, 0.0, 2).cost, (CellCost{0, kReasonNone}));
-  EXPECT_EQ(settler.settle(3.0, 0.6, 2).cost, (CellCost{kLethal, kReasonStep}));
+  EXPECT_EQ(settler.settle(3.0, 0.6, 2).cost, (CellCost{kCostLethal, kReasonStep}));
   // The whole grid: exactly the cells within reach of the box at heading 0.
   std::vector<CellCost> all(200 * 200 * kHeadings);
   settler.settle_all(all);
@@ -135,8 +135,8 @@ TEST(Settling, ABoxUnderTheBellyIsFoundAtTheCellsWhoseFootprintCoversIt) {
     const auto cx = static_cast<std::size_t>((x + 10) / 0.1), cy = static_cast<std::size_t>((y + 10) / 0.1);
     return all[(cy * 200 + cx) * kHeadings + h];
   };
-  EXPECT_EQ(cell(3.05, 0.05, 0).cost, kLethal);
-  EXPECT_EQ(cell(3.05, 0.05, 4).cost, kLethal);  // the reverse heading alike
+  EXPECT_EQ(cell(3.05, 0.05, 0).cost, kCostLethal);
+  EXPECT_EQ(cell(3.05, 0.05, 4).cost, kCostLethal);  // the reverse heading alike
   EXPECT_EQ(cell(3.75, 0.05, 0).cost, 0);
   // A box lower than the clearance passes beneath.
   Settler low(husky());
@@ -154,12 +154,12 @@ TEST(Settling, AHoleWiderThanTheFootprintReadsNegativeUnseenGroundUnknown) {
   lay_ground(settler, [](double x, double y) { return std::hypot(x - 4, y) < 1.0 || x > 8 ? NAN : 0.0; });
   settler.build();
   for (std::size_t h = 0; h < kHeadings; ++h) {
-    EXPECT_EQ(settler.settle(4.0, 0.0, h).cost, (CellCost{kLethal, kReasonNegative})) << h;
+    EXPECT_EQ(settler.settle(4.0, 0.0, h).cost, (CellCost{kCostLethal, kReasonNegative})) << h;
   }
   // Half over the edge: a quarter without support.
-  EXPECT_EQ(settler.settle(3.2, 0.0, 0).cost, (CellCost{kLethal, kReasonNegative}));
+  EXPECT_EQ(settler.settle(3.2, 0.0, 0).cost, (CellCost{kCostLethal, kReasonNegative}));
   EXPECT_EQ(settler.settle(2.2, 0.0, 0).cost, (CellCost{0, kReasonNone}));
-  EXPECT_EQ(settler.settle(9.0, 0.0, 0).cost, (CellCost{kUnknown, kReasonUnknown}));
+  EXPECT_EQ(settler.settle(9.0, 0.0, 0).cost, (CellCost{kCostUnknown, kReasonUnknown}));
 }
 
 // A flight of 0.17 m rises and 0.28 m treads (31°) from x = 1 to x = 6.
@@ -175,18 +175,18 @@ TEST(Settling, AStairFlightPassesInStairModeAndFailsInAverageMode) {
   const SettledPose averaged = average.settle(3.5, 0.0, 0);
   EXPECT_NEAR(averaged.tilt_rad, std::atan(0.17 / 0.28), 2 * kDeg);
   EXPECT_GT(averaged.plane.rms_m, 0.04);  // steps about their mean slope
-  EXPECT_EQ(averaged.cost, (CellCost{kLethal, kReasonRoughness}));
+  EXPECT_EQ(averaged.cost, (CellCost{kCostLethal, kReasonRoughness}));
 
   Settler stair(telemax(true));
   lay_ground(stair, stairs);
   stair.build();
   const SettledPose climbed = stair.settle(3.5, 0.0, 0);
   EXPECT_NEAR(climbed.tilt_rad, std::atan(0.17 / 0.28), 3 * kDeg);
-  EXPECT_LT(climbed.cost.cost, kMaxTraversableCost);
+  EXPECT_LT(climbed.cost.cost, kCostMaxTraversable);
   EXPECT_EQ(climbed.cost.reasons & (kReasonSlope | kReasonStep | kReasonNegative), 0);
   // Across the flight (heading 90°) the attitude is the same slope, rolled: still within
   // the tracked robot's 45°.
-  EXPECT_LT(stair.settle(3.5, 0.0, 2).cost.cost, kMaxTraversableCost);
+  EXPECT_LT(stair.settle(3.5, 0.0, 2).cost.cost, kCostMaxTraversable);
 }
 
 TEST(Settling, ASceneAllocatesNothing) {
