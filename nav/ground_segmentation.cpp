@@ -87,6 +87,13 @@ void GroundSegmentation::fit_segment(std::size_t segment) noexcept {
     if (std::abs(slope) < config_.flat_slope && std::abs(offset - ground_below_sensor) > config_.max_start_height_m) {
       return;
     }
+    // Nor may any line start higher or lower than the steepest ground could have taken it
+    // from below the sensor: a sloping tunnel roof seen between two rings is not ground.
+    const double start_m = (static_cast<double>(from_bin) + 0.5) * config_.bin_m;
+    if (std::abs(slope * start_m + offset - ground_below_sensor) >
+        config_.max_start_height_m + config_.max_slope * start_m) {
+      return;
+    }
     const std::size_t lo = from_bin > config_.extend_bins ? from_bin - config_.extend_bins : 0;
     const std::size_t hi = std::min(bins_ - 1, to_bin + config_.extend_bins);
     for (std::size_t bin = lo; bin <= hi; ++bin) {

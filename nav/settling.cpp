@@ -17,6 +17,7 @@ Settler::Tables::Tables(const SettlingConfig& config, double rotation_rad)
       lower(config.stair_mode ? config.cells_per_side : 0),
       ground_count(config.cells_per_side),
       body(config.cells_per_side),
+      below(config.cells_per_side),
       highest(config.stair_mode ? config.cells_per_side * config.cells_per_side : 0),
       lowest(config.stair_mode ? config.cells_per_side * config.cells_per_side : 0) {}
 
@@ -34,6 +35,7 @@ void Settler::clear() noexcept {
     t.lower.clear();
     t.ground_count.clear();
     t.body.clear();
+    t.below.clear();
     std::fill(t.highest.begin(), t.highest.end(), -kInf);
     std::fill(t.lowest.begin(), t.lowest.end(), kInf);
   }
@@ -56,12 +58,15 @@ void Settler::add_ground(double x, double y, double z) noexcept {
 }
 
 void Settler::add_obstacle(double x, double y, double height_m) noexcept {
-  if (!(height_m > config_.clearance_m && height_m <= config_.clearance_m + config_.body_height_m)) return;
+  const bool in_body = height_m > config_.clearance_m && height_m <= config_.clearance_m + config_.body_height_m;
+  const bool below = height_m < -config_.max_step_m;
+  if (!in_body && !below) return;
   for (Tables& t : grids_) {
     double gx = 0, gy = 0;
     std::size_t cx = 0, cy = 0;
     t.geometry.to_grid(x, y, gx, gy);
-    if (t.geometry.cell_of(gx, gy, cx, cy)) ++t.body.cell(cx, cy);
+    if (!t.geometry.cell_of(gx, gy, cx, cy)) continue;
+    ++(in_body ? t.body : t.below).cell(cx, cy);
   }
 }
 
@@ -83,6 +88,7 @@ void Settler::build() noexcept {
     t.ground.build();
     t.ground_count.build();
     t.body.build();
+    t.below.build();
   }
 }
 
@@ -101,6 +107,7 @@ SettledPose Settler::settle_cells(const Tables& t, const CellRect& footprint, do
   const std::uint32_t under = t.ground_count.sum(footprint);
   pose.ground_points = under;
   pose.body_points = t.body.sum(footprint);
+  pose.below_points = t.below.sum(footprint);
   pose.surround_points = t.ground_count.sum(around) - under;
   if (under == 0) {
     pose.cost = judge(pose);
@@ -124,18 +131,21 @@ SettledPose Settler::settle_cells(const Tables& t, const CellRect& footprint, do
 }
 
 CellCost Settler::judge(SettledPose& pose) const noexcept {
-  if (pose.ground_points == 0 && pose.body_points == 0 && pose.surround_points < config_.min_support_points) {
-    return {kCostUnknown, kReasonUnknown};
+  std::uint8_t lethal = kReasonNone;
+  if (pose.body_points > config_.max_body_points) lethal |= kReasonStep;
+  if (pose.below_points > config_.max_body_points) lethal |= kReasonNegative;
+  const double rough_limit_m = config_.stair_mode ? 0.5 * config_.max_step_m : config_.max_roughness_m;
+  const bool supported = pose.plane.valid && pose.weakest_support >= config_.min_support_points;
+  if (supported) {
+    if (pose.tilt_rad > config_.max_tilt_rad) lethal |= kReasonSlope;
+    if (pose.plane.rms_m > rough_limit_m) lethal |= kReasonRoughness;
+  }
+  if (lethal != kReasonNone) return {kCostLethal, lethal};
+  if (!supported) {
+    const bool seen_near = pose.ground_points > 0 || pose.surround_points >= config_.min_support_points;
+    return {kCostUnknown, seen_near ? kReasonNegative : kReasonUnknown};
   }
   std::uint8_t reasons = kReasonNone;
-  if (pose.weakest_support < config_.min_support_points || !pose.plane.valid) reasons |= kReasonNegative;
-  if (pose.body_points > config_.max_body_points) reasons |= kReasonStep;
-  const double rough_limit_m = config_.stair_mode ? 0.5 * config_.max_step_m : config_.max_roughness_m;
-  if (pose.plane.valid) {
-    if (pose.tilt_rad > config_.max_tilt_rad) reasons |= kReasonSlope;
-    if (pose.plane.rms_m > rough_limit_m) reasons |= kReasonRoughness;
-  }
-  if (reasons != kReasonNone) return {kCostLethal, reasons};
   const double tilt = pose.tilt_rad / config_.max_tilt_rad, rough = pose.plane.rms_m / rough_limit_m;
   if (rough > 0.5) reasons |= kReasonRoughness;
   return {static_cast<std::uint8_t>(std::lround(kCostMaxTraversable * std::clamp(std::max(tilt, rough), 0.0, 1.0))),

@@ -4,10 +4,12 @@
 // settled attitude, and the pose is judged —
 //   tip-over:  the plane's tilt against the platform's limit;
 //   step:      points inside the settled body, above the clearance and below its top;
-//   negative:  too few ground points under a quarter of the footprint (an occluded hole,
-//              a drop, a shadow): assumed the worst. A footprint with no points at all is
-//              negative when ground was seen in the ring around it (a hole wider than the
-//              robot), unknown when not (never looked at, or deep inside a wide hole);
+//   negative:  points more than a step below the ground under the footprint (the floor of
+//              a hole, the foot of a drop) — lethal; or too few ground points under a
+//              quarter of the footprint, or none under it with ground seen in the ring
+//              around it (an occluded hole, a shadow) — unknown with the negative reason:
+//              a single scan of a sparse lidar leaves gaps between its rings that only
+//              the ring of scans (or the mid-range layer) can tell from holes;
 //   roughness: the points' residual about the plane — a cost, and lethal beyond a limit.
 // In stair mode (tracked robots) the attitude is instead the worse of two planes, one
 // through the highest and one through the lowest ground point of each cell — the upper
@@ -56,6 +58,7 @@ struct SettledPose {
   PlaneFit plane;           // in the grid of the heading (robot frame for even headings)
   double tilt_rad = 0;
   std::uint32_t ground_points = 0, body_points = 0;
+  std::uint32_t below_points = 0;     // points more than max_step_m below the ground
   std::uint32_t weakest_support = 0;  // ground points under the least supported quarter
   std::uint32_t surround_points = 0;  // ground points in the ring around the footprint
   CellCost cost;
@@ -68,7 +71,7 @@ class Settler {
   void clear() noexcept;
   // Points of the robot frame (gravity-aligned, origin on the ground below the base).
   void add_ground(double x, double y, double z) noexcept;
-  // A point that is not ground, `height_m` above the ground beneath it.
+  // A point that is not ground, `height_m` above the ground beneath it (negative below).
   void add_obstacle(double x, double y, double height_m) noexcept;
   void build() noexcept;
 
@@ -87,7 +90,7 @@ class Settler {
     Tables(const SettlingConfig& config, double rotation_rad);
     TurnedGrid geometry;
     SummedAreaTable<PointMoments> ground, upper, lower;  // upper, lower: stair mode only
-    SummedAreaTable<std::uint32_t> ground_count, body;
+    SummedAreaTable<std::uint32_t> ground_count, body, below;
     // Per cell, the highest and lowest ground point (stair mode's envelopes).
     std::vector<float> highest, lowest;
   };

@@ -1,6 +1,8 @@
 #include "nav/short_range_layer.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace talus::nav {
 
@@ -32,13 +34,12 @@ ShortRangeLayer::ShortRangeLayer(const ShortRangeConfig& config)
       ring_(std::max<std::size_t>(1, config.ring)) {
   const std::size_t side = config.settling.cells_per_side;
   for (Costmap& costmap : ring_) costmap.cells.assign(side * side * kHeadings, CellCost{});
+  fused_.cells.assign(side * side * kHeadings, CellCost{});
 }
 
-void ShortRangeLayer::settle_into_ring(const CostmapPose& pose) noexcept {
-  Costmap& costmap = ring_[next_];
-  settler_.settle_all(costmap.cells);
-  costmap.pose = pose;
-  costmap.sequence = sequence_++;
+namespace {
+
+void count_cells(Costmap& costmap) noexcept {
   costmap.lethal = costmap.unknown = costmap.traversable = 0;
   const std::size_t cells = costmap.cells.size() / kHeadings;
   for (std::size_t cell = 0; cell < cells; ++cell) {
@@ -47,8 +48,61 @@ void ShortRangeLayer::settle_into_ring(const CostmapPose& pose) noexcept {
     else if (c.cost == kCostUnknown) ++costmap.unknown;
     else ++costmap.traversable;
   }
+}
+
+}  // namespace
+
+void ShortRangeLayer::fuse() noexcept {
+  const Costmap& latest = at(0);
+  const std::size_t side = cells_per_side();
+  const double res = config_.settling.resolution_m, half = 0.5 * res * static_cast<double>(side);
+  fused_.pose = latest.pose;
+  fused_.sequence = latest.sequence;
+  std::copy(latest.cells.begin(), latest.cells.end(), fused_.cells.begin());
+  for (std::size_t age = 1; age < filled_; ++age) {
+    const Costmap& older = at(age);
+    // latest frame -> odometry frame -> the older costmap's frame.
+    const double dyaw = latest.pose.yaw_rad - older.pose.yaw_rad;
+    const double c = std::cos(dyaw), s = std::sin(dyaw);
+    const double co = std::cos(older.pose.yaw_rad), so = std::sin(older.pose.yaw_rad);
+    const double dx = latest.pose.x_m - older.pose.x_m, dy = latest.pose.y_m - older.pose.y_m;
+    const double tx = co * dx + so * dy, ty = -so * dx + co * dy;  // latest's origin in older's frame
+    // A heading of the latest frame is this many 45° steps round in the older one.
+    const auto shift = static_cast<std::size_t>(
+        (std::lround(dyaw / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) + static_cast<long>(kHeadings)) %
+        static_cast<long>(kHeadings));
+    for (std::size_t cy = 0; cy < side; ++cy) {
+      const double y = (static_cast<double>(cy) + 0.5) * res - half;
+      for (std::size_t cx = 0; cx < side; ++cx) {
+        CellCost* cell = &fused_.cells[(cy * side + cx) * kHeadings];
+        bool missing = false;
+        for (std::size_t h = 0; h < kHeadings; ++h) missing = missing || cell[h].cost == kCostUnknown;
+        if (!missing) continue;
+        const double x = (static_cast<double>(cx) + 0.5) * res - half;
+        const double ox = c * x - s * y + tx, oy = s * x + c * y + ty;
+        const double fx = (ox + half) / res, fy = (oy + half) / res;
+        if (!(fx >= 0 && fy >= 0 && fx < static_cast<double>(side) && fy < static_cast<double>(side))) continue;
+        const CellCost* seen =
+            &older.cells[(static_cast<std::size_t>(fy) * side + static_cast<std::size_t>(fx)) * kHeadings];
+        for (std::size_t h = 0; h < kHeadings; ++h) {
+          const CellCost& then = seen[(h + shift) % kHeadings];
+          if (cell[h].cost == kCostUnknown && then.cost != kCostUnknown) cell[h] = then;
+        }
+      }
+    }
+  }
+  count_cells(fused_);
+}
+
+void ShortRangeLayer::settle_into_ring(const CostmapPose& pose) noexcept {
+  Costmap& costmap = ring_[next_];
+  settler_.settle_all(costmap.cells);
+  costmap.pose = pose;
+  costmap.sequence = sequence_++;
+  count_cells(costmap);
   next_ = (next_ + 1) % ring_.size();
   filled_ = std::min(filled_ + 1, ring_.size());
+  fuse();
 }
 
 }  // namespace talus::nav

@@ -2,7 +2,12 @@
 // The short-range, high-resolution layer (DESIGN.md §3): from the latest scan only, in
 // the robot frame — ground segmentation, then settling at every cell and heading — kept
 // in a ring of the last few instantaneous costmaps, each with the pose it was taken at.
-// It is the layer that closes the loop, so it never leans on old data or on localisation.
+// It is the layer that closes the loop, so it leans on nothing older than the ring (about
+// a second) and on odometry only across that second.
+//
+// A single scan of a sparse lidar sees the ground in rings, with gaps between them wider
+// than a footprint, and nothing within a couple of metres; fused() fills each cell from
+// the newest costmap of the ring that saw it, found through the odometry between them.
 //
 // Points come in the gravity-aligned robot frame: x forward, z up, origin on the ground
 // below the base (the base frame levelled by the odometry's roll and pitch). Sized at
@@ -51,6 +56,9 @@ class ShortRangeLayer {
   void update(std::span<const P> points, const CostmapPose& pose) noexcept;
 
   std::size_t size() const noexcept { return filled_; }
+  // The ring fused at the latest costmap's pose (its sequence and pose): every cell at
+  // every heading from the newest costmap that saw it.
+  const Costmap& fused() const noexcept { return fused_; }
   // age 0: the latest.
   const Costmap& at(std::size_t age) const noexcept { return ring_[(next_ + ring_.size() - 1 - age) % ring_.size()]; }
   std::uint64_t points_left_out() const noexcept { return points_left_out_; }
@@ -62,6 +70,7 @@ class ShortRangeLayer {
     float x_m, y_m, z_m;
   };
   void settle_into_ring(const CostmapPose& pose) noexcept;
+  void fuse() noexcept;
 
   ShortRangeConfig config_;
   GroundSegmentation segmentation_;
@@ -69,6 +78,7 @@ class ShortRangeLayer {
   std::vector<Shifted> shifted_;  // the scan about the lidar, for the segments
   std::vector<GroundLabel> labels_;
   std::vector<Costmap> ring_;
+  Costmap fused_;
   std::size_t next_ = 0, filled_ = 0;
   std::uint64_t sequence_ = 0, points_left_out_ = 0;
 };

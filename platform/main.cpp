@@ -9,6 +9,7 @@
 #include "platform/config/named_config.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/robot/robot_report.hpp"
+#include "platform/sim/sim_documents.hpp"
 #include "platform/version.hpp"
 
 namespace {
@@ -79,8 +80,9 @@ int sim_command(int argc, char** argv) {
                  "(terrain, obstacles, a lidar emitting real VLP-16 packets, odometry sources) and a\n"
                  "robot that drives, settles and can tip over, collide, fall or get stuck. Until the\n"
                  "planners exist, the robot tracks the route the world's scripted drive traces.\n"
-                 "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png\n"
-                 "and DIR/hazards.pgm (the platform's ground-truth hazards).",
+                 "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png,\n"
+                 "DIR/hazards.pgm (the platform's ground-truth hazards) and DIR/short_range.png (the\n"
+                 "last short-range costmap beside the ground truth).",
                  {{"--world", "NAME|FILE", "built-in world (config/worlds/) or a world file (default mine)"},
                   {"--platform", "ROBOT", "built-in robot (config/robots/) or a robot file (default husky)"},
                   {"--seed", "N", "seed for the world's generation and the sensors' noise"},
@@ -93,22 +95,10 @@ int sim_command(int argc, char** argv) {
                   {"--no-verify", "", "skip the replay verification after recording"}});
   if (!cl.parse(argc, argv)) return 0;
   talus::platform::cli::RecordRequest request = recording_request("sim", cl);
-  using talus::platform::ConfigReader;
-  using talus::platform::resolve_named_config;
-  const auto world = ConfigReader::from_file(resolve_named_config("worlds", cl.value_or("--world", "mine"), "--world"));
-  const auto robot = talus::platform::read_robot_files(
-      resolve_named_config("robots", cl.value_or("--platform", "husky"), "--platform"));
-  const auto config = ConfigReader::from_file(cl.value_or("--sim-config", default_config("sim.yaml")));
-  const auto schedule = ConfigReader::from_file(cl.value_or("--schedule", default_config("schedule.yaml")));
-  const auto navigation = ConfigReader::from_file(cl.value_or("--navigation", default_config("navigation.yaml")));
-
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
-  request.header.add("schedule", schedule.file(), schedule.text());
-  request.header.add("config", config.file(), config.text());
-  request.header.add("world", world.file(), world.text());
-  request.header.add("robot", robot.yaml_file, robot.yaml_text);
-  request.header.add("urdf", robot.urdf_file, robot.urdf_text);
-  request.header.add("navigation", navigation.file(), navigation.text());
+  talus::platform::sim::add_sim_documents(
+      request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), cl.value_or("--sim-config", ""),
+                       cl.value_or("--navigation", ""), cl.value_or("--schedule", "")});
   return talus::platform::cli::record_run(request);
 }
 

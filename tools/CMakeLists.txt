@@ -30,8 +30,8 @@ if(TALUS_BUILD_BENCHMARKS)
 endif()
 
 # talus-eval: perception scored against labelled data (tools/eval/).
-add_library(talus_eval STATIC eval/ground_score.cpp)
-target_link_libraries(talus_eval PUBLIC talus_nav talus_drivers)
+add_library(talus_eval STATIC eval/ground_score.cpp eval/traversability_score.cpp)
+target_link_libraries(talus_eval PUBLIC talus_platform)
 add_executable(talus-eval eval/talus_eval.cpp)
 target_link_libraries(talus-eval PRIVATE talus_eval talus_platform)
 set_target_properties(talus-eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

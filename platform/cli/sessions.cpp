@@ -135,7 +135,10 @@ int record_run(const RecordRequest& request) {
   } else {
     rt::Executive::VirtualRun run;
     run.advance_devices = app->virtual_devices();
-    run.keep_going = [&] { return !app->finished(); };
+    run.keep_going = [&] {
+      if (request.after_tick) request.after_tick(*app);
+      return !app->finished();
+    };
     run.progress = [&](rt::Tick) { progress(executive.status()); };
     run.progress_ticks = std::max<rt::Tick>(ticks / 10, 1);
     executive.run_virtual(ticks, run);

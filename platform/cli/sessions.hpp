@@ -1,8 +1,10 @@
 #pragma once
 // The two things every executive-running command does: record a run, and replay a log.
+#include <functional>
 #include <optional>
 #include <string>
 
+#include "platform/application.hpp"
 #include "platform/run_header.hpp"
 #include "rt/tick.hpp"
 
@@ -15,6 +17,8 @@ struct RecordRequest {
   std::optional<double> duration_s;  // likewise, in logical seconds
   bool verify_after = true;          // replay the fresh log with --verify semantics
   std::string watchdog_device;       // hardware watchdog to kick, "" for none
+  // Virtual time only: called after every tick, for tools that score a run as it goes.
+  std::function<void(const Application&)> after_tick;
 };
 
 // Returns the process exit code (0, 1 runtime failure or divergence, 2 configuration).

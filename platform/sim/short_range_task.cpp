@@ -44,7 +44,7 @@ void ShortRangeTask::step(const rt::TaskContext& context) {
     }
     layer_.update(std::span<const Point>(points_.data(), n),
                   {at_newest.x_m, at_newest.y_m, at_newest.yaw_rad, newest->end_time_ns});
-    const nav::Costmap& costmap = layer_.at(0);
+    const nav::Costmap& costmap = layer_.fused();
     summary_ = {summary_.updates + 1, layer_.points_left_out(), newest->end_time_ns, static_cast<std::uint32_t>(n),
                 costmap.lethal, costmap.unknown, costmap.traversable};
   }

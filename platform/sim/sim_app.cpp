@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "platform/config/navigation_config.hpp"
+#include "platform/sim/costmap_render.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
 #include "platform/sim/world/hazard_export.hpp"
@@ -187,6 +188,13 @@ void SimApp::write_artifacts(const std::string& out_dir) const {
   const HazardMap hazards = compute_hazard_map(*world_, envelope, options);
   write_hazard_pgm(out_dir + "/hazards.pgm", hazards);
   render_map_png(out_dir + "/map.png", *world_, &hazards, platform_->path(), marks);
+  // The short-range layer as the run left it, beside the ground truth.
+  const nav::ShortRangeLayer& layer = short_range_->layer();
+  TruePose truth;
+  if (layer.size() > 0 && platform_->true_pose_at(layer.fused().pose.stamp_ns, truth)) {
+    write_costmap_png(out_dir + "/short_range.png", layer.fused(), layer.cells_per_side(),
+                      layer.config().settling.resolution_m, &hazards, &truth);
+  }
 }
 
 }  // namespace talus::platform::sim

@@ -36,6 +36,12 @@ class SimApp final : public Application {
   std::string report() const override;
   void write_artifacts(const std::string& out_dir) const override;
 
+  // For evaluation tools, between ticks. The platform and world are null under replay.
+  const SimPlatform* platform() const noexcept { return platform_.get(); }
+  const World* world() const noexcept { return world_.get(); }
+  const RobotConfig& robot() const noexcept { return robot_; }
+  const ShortRangeTask& short_range() const noexcept { return *short_range_; }
+
  private:
   rt::Schedule schedule_;
   SimConfig config_;

@@ -53,6 +53,18 @@ void SimPlatform::DriveSink::send(const rt::TaskContext&, std::span<const std::b
   if (!sim_.drive_queue_.push(command)) sim_.dropped_packets_.fetch_add(1, std::memory_order_relaxed);
 }
 
+bool SimPlatform::true_pose_at(std::int64_t time_ns, TruePose& pose) const noexcept {
+  const std::size_t kept = std::min(poses_, kPoseHistory);
+  for (std::size_t back = 1; back <= kept; ++back) {
+    const StampedPose& s = pose_history_[(poses_ - back) % kPoseHistory];
+    if (s.time_ns <= time_ns) {
+      pose = s.pose;
+      return true;
+    }
+  }
+  return false;
+}
+
 drivers::RigidTransform SimPlatform::world_from_base() const {
   const TruePose& p = robot_.pose();
   return drivers::RigidTransform::from_pose({p.x_m, p.y_m, p.z_m, p.roll_rad, p.pitch_rad, p.yaw_rad});
@@ -65,6 +77,7 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
     }
     robot_.step(physics_dt_s_, command_);
     time_ns_ += physics_dt_ns_;
+    pose_history_[poses_++ % kPoseHistory] = {time_ns_, robot_.pose()};
     if (std::abs(robot_.speed_mps()) > kMovingMps) moving_time_s_ += physics_dt_s_;
     const auto& goals = world_.info().goals;
     if (goals_reached_ < goals.size() &&

@@ -42,6 +42,9 @@ class SimPlatform {
   rt::LiveSink& drive() noexcept { return drive_sink_; }
 
   const RobotSim& robot() const noexcept { return robot_; }
+  // The true pose at simulated time `time_ns` within the last 2.5 s (the physics step at
+  // or before it), for scoring what the robot perceived then; false when older.
+  bool true_pose_at(std::int64_t time_ns, TruePose& pose) const noexcept;
   // The true path, a point every 0.1 s, for map.png.
   const std::vector<PathPoint>& path() const noexcept { return path_; }
   // Time the robot spent moving (speed over 5 cm/s): the seed's "average speed during traverse".
@@ -110,6 +113,13 @@ class SimPlatform {
   QueueSource<DatagramBytes, drivers::kOdometryDatagramBytes> odometry_source_;
   DriveSink drive_sink_;
   std::vector<PathPoint> path_;
+  struct StampedPose {
+    std::int64_t time_ns;
+    TruePose pose;
+  };
+  static constexpr std::size_t kPoseHistory = 512;  // 2.56 s of physics steps at 200 Hz
+  std::array<StampedPose, kPoseHistory> pose_history_{};
+  std::size_t poses_ = 0;
   std::atomic<std::uint64_t> dropped_packets_{0};
   std::atomic<bool> stop_{false};
   std::thread thread_;

@@ -6,7 +6,7 @@
 #include "platform/cli/sessions.hpp"
 #include "platform/config/config_reader.hpp"
 #include "platform/config/named_config.hpp"
-#include "platform/robot/robot_config.hpp"
+#include "platform/sim/sim_documents.hpp"
 
 namespace talus::testing {
 
@@ -15,22 +15,12 @@ namespace talus::testing {
 inline int record_sim(const std::string& dir, const std::string& world, const std::string& robot,
                       std::uint64_t seed = 0, std::optional<double> duration_s = std::nullopt,
                       bool verify_after = true, const std::string& sim_config = "") {
-  using platform::ConfigReader;
   platform::cli::RecordRequest r;
   r.header.app = "sim";
   r.header.mode = "virtual";
   r.header.build = "test";
   r.header.seed = seed;
-  const std::string config = std::string(TALUS_SOURCE_DIR) + "/config/";
-  r.header.add("schedule", config + "schedule.yaml", read_text(config + "schedule.yaml"));
-  const std::string sim_file = sim_config.empty() ? config + "sim.yaml" : sim_config;
-  r.header.add("config", sim_file, read_text(sim_file));
-  const std::string world_file = platform::resolve_named_config("worlds", world, "--world");
-  const auto robot_files = platform::read_robot_files(platform::resolve_named_config("robots", robot, "--platform"));
-  r.header.add("world", world_file, read_text(world_file));
-  r.header.add("robot", robot_files.yaml_file, robot_files.yaml_text);
-  r.header.add("urdf", robot_files.urdf_file, robot_files.urdf_text);
-  r.header.add("navigation", config + "navigation.yaml", read_text(config + "navigation.yaml"));
+  platform::sim::add_sim_documents(r.header, {world, robot, sim_config, "", ""});
   r.out_dir = dir;
   r.duration_s = duration_s;
   r.verify_after = verify_after;

@@ -176,7 +176,7 @@ TEST(GroundSegmentationRealScan, KittiScanScoresAsRecorded) {
   const eval::GroundScore s = eval::score_ground(labels, *classes);
   EXPECT_EQ(s.not_scored, 918u);
   EXPECT_EQ(s.true_positives, 48'978u);
-  EXPECT_EQ(s.false_positives, 3'713u);
+  EXPECT_EQ(s.false_positives, 3'675u);
   EXPECT_EQ(s.false_negatives, 1'218u);
   EXPECT_GT(s.f1(), 0.95);
 }
@@ -188,7 +188,7 @@ TEST(TalusEvalGround, ScoresADirectoryAndEndsWithJson) {
   const auto run = testing::run_command(tool + "--dir " + dir + " --repeat 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
-  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9295, \"recall\": 0.9757, \"f1\": 0.9521, ", 0), 0u) << last;
+  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9302, \"recall\": 0.9757, \"f1\": 0.9524, ", 0), 0u) << last;
   // A label file that does not match its scan is refused with exit code 2.
   const auto mismatch = testing::run_command(tool + "--bin " + bin + " --label " + bin);
   EXPECT_EQ(mismatch.exit_code, 2);

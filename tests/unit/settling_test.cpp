@@ -1,9 +1,11 @@
 // Settling on analytic terrain: a plane at a known slope gives that slope at every
 // heading; a box under the belly is found at the cells whose footprint covers it; a hole
-// wider than the footprint reads negative and unseen ground unknown; a stair flight
+// wider than the footprint reads negative (lethal when its floor is seen, unknown when
+// occluded) and unseen ground unknown; a stair flight
 // passes in stair mode for the tracked robot and fails in average mode; the moments'
 // plane fit and the summed-area tables are exact.
 #include "nav/settling.hpp"
+#include "nav/short_range_layer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,14 +151,26 @@ TEST(Settling, ABoxUnderTheBellyIsFoundAtTheCellsWhoseFootprintCoversIt) {
 }
 
 TEST(Settling, AHoleWiderThanTheFootprintReadsNegativeUnseenGroundUnknown) {
+  // Two holes 2 m across: at (4, 0) its floor is seen 0.5 m down (points below the ground
+  // around it), at (4, 5) it is occluded (no returns at all). Beyond x = 8: never seen.
   Settler settler(husky());
-  // No returns within 1.0 m of (4, 0), nor beyond x = 8 (never seen).
-  lay_ground(settler, [](double x, double y) { return std::hypot(x - 4, y) < 1.0 || x > 8 ? NAN : 0.0; });
+  const auto in_hole = [](double x, double y, double cy) { return std::hypot(x - 4, y - cy) < 1.0; };
+  lay_ground(settler, [&](double x, double y) { return in_hole(x, y, 0) || in_hole(x, y, 5) || x > 8 ? NAN : 0.0; });
+  for (double x = 3.025; x < 5; x += 0.05) {
+    for (double y = -0.975; y < 1; y += 0.05) {
+      if (in_hole(x, y, 0)) settler.add_obstacle(x, y, -0.5);
+    }
+  }
   settler.build();
   for (std::size_t h = 0; h < kHeadings; ++h) {
+    // Seen: lethal.
     EXPECT_EQ(settler.settle(4.0, 0.0, h).cost, (CellCost{kCostLethal, kReasonNegative})) << h;
+    // Occluded: a single scan cannot tell it from a gap between lidar rings, so unknown,
+    // with the reason that it may be a hole (ground seen all around).
+    EXPECT_EQ(settler.settle(4.0, 5.0, h).cost, (CellCost{kCostUnknown, kReasonNegative})) << h;
   }
-  // Half over the edge: a quarter without support.
+  // Half over the occluded hole's edge: a quarter without support.
+  EXPECT_EQ(settler.settle(3.2, 5.0, 0).cost, (CellCost{kCostUnknown, kReasonNegative}));
   EXPECT_EQ(settler.settle(3.2, 0.0, 0).cost, (CellCost{kCostLethal, kReasonNegative}));
   EXPECT_EQ(settler.settle(2.2, 0.0, 0).cost, (CellCost{0, kReasonNone}));
   EXPECT_EQ(settler.settle(9.0, 0.0, 0).cost, (CellCost{kCostUnknown, kReasonUnknown}));
@@ -201,6 +215,55 @@ TEST(Settling, ASceneAllocatesNothing) {
   settler.settle_all(all);
   rt::allocation_counter::disarm();
   EXPECT_EQ(rt::allocation_counter::count(), before);
+}
+
+}  // namespace
+}  // namespace talus::nav
+
+namespace talus::nav {
+namespace {
+
+struct Point {
+  float x_m, y_m, z_m;
+};
+
+// Ground points every 5 cm in a square of side 2 * half_m about (cx, cy) of the robot frame.
+void lay_patch(std::vector<Point>& points, double cx, double cy, double half_m, float z) {
+  for (double x = cx - half_m; x < cx + half_m; x += 0.05) {
+    for (double y = cy - half_m; y < cy + half_m; y += 0.05) {
+      points.push_back({static_cast<float>(x), static_cast<float>(y), z});
+    }
+  }
+}
+
+TEST(ShortRangeLayer, TheRingFillsWhatTheLatestScanMissedThroughTheOdometry) {
+  ShortRangeConfig config;
+  config.settling = husky();
+  config.segmentation.sensor_height_m = 0.5;
+  config.ring = 3;
+  ShortRangeLayer layer(config);
+  // Scan 1 at the origin: ground around (3, 0) with a 0.3 m box on it at (3, 0).
+  std::vector<Point> first;
+  lay_patch(first, 3.0, 0.0, 1.5, 0.0f);
+  for (double x = 2.9; x < 3.1; x += 0.05) {
+    for (double y = -0.1; y < 0.1; y += 0.05) first.push_back({static_cast<float>(x), static_cast<float>(y), 0.3f});
+  }
+  layer.update(std::span<const Point>(first), {0.0, 0.0, 0.0, 0});
+  const auto cell = [&](const Costmap& costmap, double x, double y) {
+    const auto cx = static_cast<std::size_t>((x + 10) / 0.1), cy = static_cast<std::size_t>((y + 10) / 0.1);
+    return costmap.worst(cy * 200 + cx);
+  };
+  EXPECT_EQ(cell(layer.fused(), 3.05, 0.05).cost, kCostLethal);
+  // Scan 2, 1 m further on and turned 90° left: it sees only ground far off to its right.
+  std::vector<Point> second;
+  lay_patch(second, 0.0, -6.0, 1.0, 0.0f);
+  layer.update(std::span<const Point>(second), {1.0, 0.0, std::numbers::pi / 2, 100'000'000});
+  ASSERT_EQ(layer.size(), 2u);
+  EXPECT_EQ(cell(layer.at(0), 0.05, -1.95).cost, kCostUnknown);  // the latest scan alone
+  // The box, at (3, 0) of the first frame, is 2 m to the right of the second: (0, -2).
+  EXPECT_EQ(cell(layer.fused(), 0.05, -1.95).cost, kCostLethal);
+  EXPECT_EQ(cell(layer.fused(), 0.05, -1.95).reasons, kReasonStep);
+  EXPECT_EQ(layer.fused().sequence, 1u);
 }
 
 }  // namespace

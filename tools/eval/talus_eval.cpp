@@ -2,20 +2,34 @@
 //
 //   talus-eval ground --bin SCAN.bin --label SCAN.label
 //   talus-eval ground --dir DIR          (every NAME.bin with a NAME.label beside it)
+//   talus-eval traversability --world NAME --platform ROBOT
 //
 // Prints a line per scan and a total; the last line is a JSON object.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <stdlib.h>
 
 #include "drivers/kitti_bin.hpp"
 #include "nav/ground_segmentation.hpp"
 #include "platform/cli/command_line.hpp"
 #include "platform/cli/subcommands.hpp"
+#include "rt/allocation_counter.hpp"
 #include "rt/monotonic_clock.hpp"
+#include "platform/cli/sessions.hpp"
+#include "platform/sim/costmap_render.hpp"
+#include "platform/sim/sim_app.hpp"
+#include "platform/sim/sim_documents.hpp"
+#include "platform/sim/world/hazard_map.hpp"
+#include "platform/sim/world/world_loader.hpp"
+#include "platform/version.hpp"
 #include "tools/eval/ground_score.hpp"
+#include "tools/eval/traversability_score.hpp"
 
 namespace {
 
@@ -26,7 +40,8 @@ constexpr const char* kUsage =
     "usage: talus-eval <command> [options]\n"
     "\n"
     "commands:\n"
-    "  ground    ground segmentation against SemanticKITTI labels (precision, recall, F1, ms/scan)\n"
+    "  ground          ground segmentation against SemanticKITTI labels (precision, recall, F1, ms/scan)\n"
+    "  traversability  the short-range costmap against the simulator's ground truth, scan by scan\n"
     "\n"
     "  talus-eval <command> --help    options of one command\n";
 
@@ -113,9 +128,116 @@ int ground_command(int argc, char** argv) {
   return 0;
 }
 
+int traversability_command(int argc, char** argv) {
+  using talus::platform::sim::Hazard;
+  CommandLine cl("traversability",
+                 "Drives the world's scripted route in the simulator (virtual time) and, at every\n"
+                 "short-range costmap (the ring of the last second's scans, fused), compares each cell\n"
+                 "within the radius with the platform's\n"
+                 "ground-truth hazard map, the cell placed by the robot's true pose at the scan.\n"
+                 "Prints, per hazard kind, the recall of hazardous cells (called lethal) and the share\n"
+                 "left unknown, and the false-positive rate on traversable cells the costmap saw.",
+                 {{"--world", "NAME|FILE", "built-in world or a world file (default mine)"},
+                  {"--platform", "ROBOT", "built-in robot or a robot file (default husky)"},
+                  {"--seed", "N", "seed for the world and the sensors' noise"},
+                  {"--duration-s", "S", "stop after S seconds of simulated time"},
+                  {"--radius-m", "R", "cells within R metres of the robot (default 10)"},
+                  {"--picture-every", "N", "with --out: DIR/costmap_NNNNN.png of every N-th costmap beside the truth"},
+                  {"--out", "DIR", "keep the run (run.tlog, map.png) here (default: a temporary directory)"}});
+  if (!cl.parse(argc, argv)) return 0;
+  const double radius_m = cl.number("--radius-m").value_or(10.0);
+  const std::uint64_t picture_every = cl.unsigned_value("--picture-every").value_or(0);
+  talus::platform::cli::RecordRequest request;
+  request.header.app = "sim";
+  request.header.mode = "virtual";
+  request.header.build = talus::platform::kBuildId;
+  request.header.seed = cl.unsigned_value("--seed").value_or(0);
+  talus::platform::sim::add_sim_documents(request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", ""});
+  const auto out = cl.value("--out");
+  std::string scratch;
+  if (!out) {
+    char pattern[] = "/tmp/talus-eval-XXXXXX";
+    if (::mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a temporary directory");
+    scratch = pattern;
+  }
+  request.out_dir = out ? *out : scratch;
+  request.duration_s = cl.number("--duration-s");
+  request.verify_after = false;
+
+  // The ground truth, from the run's own documents, before the run: scoring as it goes
+  // allocates nothing, so the run's allocation count stays the stack's.
+  const talus::platform::RunDocument& world_doc = request.header.document("world");
+  const auto world = talus::platform::sim::load_world_text(world_doc.text, world_doc.file, request.header.seed);
+  const talus::platform::RobotConfig robot = talus::platform::parse_robot_config(
+      {request.header.document("robot").file, request.header.document("robot").text, request.header.document("urdf").file,
+       request.header.document("urdf").text});
+  talus::platform::sim::HazardOptions options;
+  options.body_height_m = robot.ground_clearance_m + robot.height_m;
+  const talus::platform::sim::HazardMap hazards = talus::platform::sim::compute_hazard_map(
+      *world, {robot.length_m, robot.width_m, robot.ground_clearance_m, robot.max_step_m, robot.max_tilt_rad}, options);
+
+  talus::eval::TraversabilityScore score;
+  std::uint64_t scored = 0;
+  request.after_tick = [&](const talus::platform::Application& application) {
+    const auto& app = static_cast<const talus::platform::sim::SimApp&>(application);
+    const talus::nav::ShortRangeLayer& layer = app.short_range().layer();
+    if (layer.size() == 0 || layer.fused().sequence + 1 == scored) return;
+    const talus::nav::Costmap& costmap = layer.fused();
+    scored = costmap.sequence + 1;
+    talus::platform::sim::TruePose truth;
+    if (!app.platform()->true_pose_at(costmap.pose.stamp_ns, truth)) return;
+    talus::eval::score_costmap(costmap, layer.cells_per_side(), layer.config().settling.resolution_m, truth, hazards,
+                               radius_m, score);
+    if (out && picture_every > 0 && costmap.sequence % picture_every == 0) {
+      // The picture is the tool's, not the stack's: its allocations are not counted.
+      talus::rt::allocation_counter::disarm();
+      char name[64];
+      std::snprintf(name, sizeof name, "/costmap_%05llu.png", static_cast<unsigned long long>(costmap.sequence));
+      talus::platform::sim::write_costmap_png(*out + name, costmap, layer.cells_per_side(),
+                                              layer.config().settling.resolution_m, &hazards, &truth);
+      talus::rt::allocation_counter::arm();
+    }
+  };
+  const int code = talus::platform::cli::record_run(request);
+  if (!scratch.empty()) std::filesystem::remove_all(scratch);
+  if (code != 0) return code;
+
+  std::printf("\ntraversability of %s for %s: %llu costmaps, cells within %.1f m\n", cl.value_or("--world", "mine").c_str(),
+              cl.value_or("--platform", "husky").c_str(), static_cast<unsigned long long>(score.costmaps), radius_m);
+  std::string json = "{\"costmaps\": " + std::to_string(score.costmaps);
+  for (std::size_t k = 1; k < score.by_hazard.size(); ++k) {
+    const auto kind = static_cast<Hazard>(k);
+    const talus::eval::HazardTally& t = score.by_hazard[k];
+    const double unknown = t.cells == 0 ? 0.0 : static_cast<double>(t.unknown) / static_cast<double>(t.cells);
+    std::printf("  %-12s %10llu cells  recall %6.2f %%  unknown %6.2f %%\n", talus::platform::sim::to_string(kind),
+                static_cast<unsigned long long>(t.cells), 100 * score.recall(kind), 100 * unknown);
+    char field[160];
+    std::snprintf(field, sizeof field, ", \"%s_cells\": %llu, \"%s_recall\": %.4f, \"%s_unknown\": %.4f",
+                  talus::platform::sim::to_string(kind), static_cast<unsigned long long>(t.cells),
+                  talus::platform::sim::to_string(kind), score.recall(kind), talus::platform::sim::to_string(kind), unknown);
+    json += field;
+  }
+  std::printf("  %-12s %10llu cells seen  false positives %6.2f %%\n", "traversable",
+              static_cast<unsigned long long>(score.safe_seen), 100 * score.false_positive_rate());
+  const auto share = [&](std::size_t bit) {
+    return score.safe_seen == 0 ? 0.0
+                                : 100.0 * static_cast<double>(score.safe_lethal_by_reason[bit]) /
+                                      static_cast<double>(score.safe_seen);
+  };
+  std::printf("  %-12s false positives by reason: slope %.2f %%, step %.2f %%, negative %.2f %%, roughness %.2f %%\n",
+              "", share(0), share(1), share(2), share(3));
+  std::printf("  all hazards: recall %.2f %%\n", 100 * score.recall());
+  char tail[200];
+  std::snprintf(tail, sizeof tail, ", \"recall\": %.4f, \"safe_seen\": %llu, \"false_positive_rate\": %.4f}", score.recall(),
+                static_cast<unsigned long long>(score.safe_seen), score.false_positive_rate());
+  std::printf("%s%s\n", json.c_str(), tail);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  static constexpr talus::platform::cli::Subcommand kCommands[] = {{"ground", ground_command}};
+  static constexpr talus::platform::cli::Subcommand kCommands[] = {{"ground", ground_command},
+                                                                   {"traversability", traversability_command}};
   return talus::platform::cli::run_subcommands("talus-eval", kUsage, kCommands, argc, argv);
 }

@@ -1,0 +1,31 @@
+// talus-eval traversability end to end: the Husky driven at the wall of the purpose-built
+// world; the short-range costmap, scored against the ground truth scan by scan, finds the
+// wall and calls little traversable ground lethal; the last line is the JSON record.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "../support/run_command.hpp"
+#include "../support/sim_run.hpp"
+
+namespace {
+
+TEST(TalusEvalTraversability, FindsTheWallAndEndsWithJson) {
+  const std::string tool = std::string(TALUS_BINARY_DIR) + "/talus-eval traversability ";
+  const auto run = talus::testing::run_command(tool + "--world " + TALUS_SOURCE_DIR + "/tests/worlds/wall_ahead.yaml" +
+                                               " --platform husky");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
+  ASSERT_EQ(last.rfind("{\"costmaps\": ", 0), 0u) << last;
+  using talus::testing::summary_number;
+  EXPECT_GT(summary_number(last, "costmaps"), 100.0);
+  // The wall is an obstacle: most of its cells within 10 m are called lethal, the rest
+  // not yet seen; little of the open ground is called lethal.
+  EXPECT_GT(summary_number(last, "obstacle_recall"), 0.75);
+  EXPECT_LT(summary_number(last, "obstacle_recall") + summary_number(last, "obstacle_unknown"), 1.0001);
+  EXPECT_LT(summary_number(last, "false_positive_rate"), 0.05);
+  // Bad usage: exit code 2.
+  EXPECT_EQ(talus::testing::run_command(tool + "--world moon").exit_code, 2);
+}
+
+}  // namespace
