@@ -12,6 +12,7 @@
 // Points come in the gravity-aligned robot frame: x forward, z up, origin on the ground
 // below the base (the base frame levelled by the odometry's roll and pitch). Sized at
 // construction: an update allocates nothing.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>

@@ -79,7 +79,10 @@ class LetChannel final : public LetChannelBase {
       for (std::uint64_t i = n; i-- > oldest;) {
         const Slot& slot = slots_[i % depth_];
         const std::uint64_t before = slot.seq.load(std::memory_order_acquire);
-        if (before & 1u) {
+        // Value i is the slot's (i / depth + 1)-th write. An odd sequence is a write in
+        // progress; a larger even one means the writer has lapped the ring since `n` was
+        // read, and taking that newer value could hand a later read an older one than this.
+        if (before != 2 * (i / depth_ + 1)) {
           torn = true;
           break;
         }
