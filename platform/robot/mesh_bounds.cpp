@@ -1,6 +1,7 @@
 #include "platform/robot/mesh_bounds.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -34,6 +35,10 @@ std::optional<Aabb> stl_bounds(const std::string& path, std::string& error) {
     return std::nullopt;
   }
   const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return stl_bounds(std::span<const char>(bytes), error);
+}
+
+std::optional<Aabb> stl_bounds(std::span<const char> bytes, std::string& error) {
   Aabb box = empty_box();
   std::size_t vertices = 0;
   // A binary file's size is exact; an ASCII one starts with "solid" and is not that size.
@@ -46,6 +51,10 @@ std::optional<Aabb> stl_bounds(const std::string& path, std::string& error) {
       for (std::size_t v = 0; v < 3; ++v) {
         float xyz[3];
         std::memcpy(xyz, triangle + 12 + v * 12, sizeof xyz);
+        if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2])) {
+          error = "a vertex is not a finite number";
+          return std::nullopt;
+        }
         grow(box, xyz[0], xyz[1], xyz[2]);
         ++vertices;
       }
@@ -56,6 +65,10 @@ std::optional<Aabb> stl_bounds(const std::string& path, std::string& error) {
       if (word != "vertex") continue;
       double x = 0, y = 0, z = 0;
       if (!(text >> x >> y >> z)) break;
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+        error = "a vertex is not a finite number";
+        return std::nullopt;
+      }
       grow(box, x, y, z);
       ++vertices;
     }

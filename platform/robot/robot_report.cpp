@@ -1,6 +1,7 @@
 #include "platform/robot/robot_report.hpp"
 
 #include <algorithm>
+#include <cstdarg>
 #include <cstdio>
 #include <numbers>
 
@@ -9,10 +10,12 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-template <class... Args>
-void print(std::string& out, const char* format, Args... args) {
+[[gnu::format(printf, 2, 3)]] void print(std::string& out, const char* format, ...) {
   char line[512];
-  std::snprintf(line, sizeof line, format, args...);
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(line, sizeof line, format, args);
+  va_end(args);
   out += line;
 }
 

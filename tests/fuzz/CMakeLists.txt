@@ -32,3 +32,4 @@ talus_fuzz_target(odometry_datagram_fuzz SOURCE odometry_datagram_fuzz.cpp LIBS 
 talus_fuzz_target(vlp16_decoder_fuzz SOURCE vlp16_decoder_fuzz.cpp LIBS talus_drivers CORPUS corpus/vlp16_decoder)
 talus_fuzz_target(pcap_reader_fuzz SOURCE pcap_reader_fuzz.cpp LIBS talus_drivers CORPUS corpus/pcap_reader)
 talus_fuzz_target(pcd_reader_fuzz SOURCE pcd_reader_fuzz.cpp LIBS talus_drivers CORPUS corpus/pcd_reader)
+talus_fuzz_target(stl_bounds_fuzz SOURCE stl_bounds_fuzz.cpp LIBS talus_platform CORPUS corpus/stl_bounds)

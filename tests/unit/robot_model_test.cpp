@@ -251,6 +251,10 @@ TEST_F(UrdfMistakes, MeshesAreReducedToTheirBoundingBoxes) {
   EXPECT_NEAR(bumper->bounds.min_m.z, 0.2, 1e-6);
   EXPECT_NEAR(bumper->bounds.max_m.z, 0.3, 1e-6);
   EXPECT_FALSE(bumper->on_chassis);
+  // A vertex that is not a number is refused, not turned into infinite bounds.
+  write_triangle_stl((dir_ / "nan.stl").string(), {0, 0, 0, 1, 0, 0, 0, NAN, 0});
+  EXPECT_FALSE(stl_bounds((dir_ / "nan.stl").string(), error));
+  EXPECT_EQ(error, "a vertex is not a finite number");
 }
 
 TEST_F(UrdfMistakes, EachNamesWhereItIs) {
