@@ -1,7 +1,6 @@
 #include "platform/sim/navigation_tasks.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <numbers>
 

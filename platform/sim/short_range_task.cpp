@@ -1,7 +1,5 @@
 #include "platform/sim/short_range_task.hpp"
 
-#include <cmath>
-
 namespace talus::platform::sim {
 
 ShortRangeTask::ShortRangeTask(rt::Journal& journal, const nav::ShortRangeConfig& config, const LidarIngestTask& lidars,
