@@ -51,7 +51,6 @@ class GroundSegmentation {
   void label(std::span<const P> points, std::span<GroundLabel> labels) noexcept;
 
   const GroundSegmentationConfig& config() const noexcept { return config_; }
-  std::size_t bins() const noexcept { return bins_; }
   // After label(): point i's height above its ground line (i < max_points), NaN for an
   // unknown point.
   float height_above_ground(std::size_t i) const noexcept { return point_height_[i]; }

@@ -83,7 +83,6 @@ class Settler {
   void settle_all(std::span<CellCost> out) const noexcept;
 
   const SettlingConfig& config() const noexcept { return config_; }
-  const TurnedGrid& grid() const noexcept { return grids_[0].geometry; }
 
  private:
   struct Tables {

@@ -47,9 +47,6 @@ class TurnedGrid {
     return {first(cx - half_x), first(cy - half_y), last(cx + half_x), last(cy + half_y)};
   }
 
-  std::size_t cells_per_side() const noexcept { return side_; }
-  double resolution_m() const noexcept { return resolution_m_; }
-
  private:
   std::size_t side_;
   double resolution_m_, half_extent_m_;

@@ -68,6 +68,12 @@ class ConfigReader {
     return value;
   }
 
+  // required() and in_range() together: the common case of a bounded number.
+  template <class T>
+  T required_in_range(const YAML::Node& map, const std::string& key, const std::string& path, T low, T high) const {
+    return in_range(map, key, path, required<T>(map, key, path), low, high);
+  }
+
   static std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
   }

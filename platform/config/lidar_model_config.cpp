@@ -10,10 +10,8 @@ drivers::LidarModel parse_lidar_model(const ConfigReader& reader, const YAML::No
       reader.fail(map["beams"], ConfigReader::join(path, "beams"),
                   std::to_string(beams) + " beams: an N-beam lidar has 16, 32, 64, 96 or 128");
     }
-    const double lowest_deg =
-        reader.in_range(map, "lowest_deg", path, reader.required<double>(map, "lowest_deg", path), -90.0, 90.0);
-    const double highest_deg =
-        reader.in_range(map, "highest_deg", path, reader.required<double>(map, "highest_deg", path), -90.0, 90.0);
+    const double lowest_deg = reader.required_in_range(map, "lowest_deg", path, -90.0, 90.0);
+    const double highest_deg = reader.required_in_range(map, "highest_deg", path, -90.0, 90.0);
     if (highest_deg <= lowest_deg) {
       reader.fail(map["highest_deg"], ConfigReader::join(path, "highest_deg"),
                   "must be above lowest_deg (" + std::to_string(lowest_deg) + ")");

@@ -71,17 +71,14 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
   if (!known) r.fail(root["kind"], "kind", "'" + kind + "' is not one of skid_steer, tracked, ackermann, legged");
   r.required<std::string>(root, "urdf", "");
 
-  const auto number = [&](const YAML::Node& map, const char* key, const std::string& path, double low, double high) {
-    return r.in_range(map, key, path, r.required<double>(map, key, path), low, high);
-  };
   RobotModelOptions options;
   if (root["base_link"]) options.base_link = NamedLink{r.required<std::string>(root, "base_link", ""), where(r, root["base_link"])};
   if (root["body"]) {
     const YAML::Node body = r.map(root, "body", "");
     r.allow_only(body, "body", {"length_m", "width_m", "height_m", "ground_clearance_m"});
-    options.fallback = FallbackFootprint{number(body, "length_m", "body", 0.05, 20.0), number(body, "width_m", "body", 0.05, 20.0),
-                                         number(body, "height_m", "body", 0.01, 10.0),
-                                         number(body, "ground_clearance_m", "body", 0.0, 5.0), where(r, body)};
+    options.fallback = FallbackFootprint{r.required_in_range<double>(body, "length_m", "body", 0.05, 20.0), r.required_in_range<double>(body, "width_m", "body", 0.05, 20.0),
+                                         r.required_in_range<double>(body, "height_m", "body", 0.01, 10.0),
+                                         r.required_in_range<double>(body, "ground_clearance_m", "body", 0.0, 5.0), where(r, body)};
   }
   const YAML::Node lidars = r.sequence(root, "lidars", "");
   if (lidars.size() == 0) r.fail(lidars, "lidars", "a robot needs at least one lidar");
@@ -108,12 +105,12 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
   r.allow_only(limits, "limits", {"max_speed_mps", "max_accel_mps2", "max_yaw_rate_degps", "max_tilt_deg",
                                   "max_step_m", "min_turn_radius_m"});
   constexpr double kDeg = std::numbers::pi / 180.0;
-  c.max_speed_mps = number(limits, "max_speed_mps", "limits", 0.01, 100.0);
-  c.max_accel_mps2 = number(limits, "max_accel_mps2", "limits", 0.01, 100.0);
-  c.max_yaw_rate_radps = number(limits, "max_yaw_rate_degps", "limits", 1.0, 1000.0) * kDeg;
-  c.max_tilt_rad = number(limits, "max_tilt_deg", "limits", 1.0, 89.0) * kDeg;
-  c.max_step_m = number(limits, "max_step_m", "limits", 0.0, 5.0);
-  c.min_turn_radius_m = number(limits, "min_turn_radius_m", "limits", 0.0, 100.0);
+  c.max_speed_mps = r.required_in_range<double>(limits, "max_speed_mps", "limits", 0.01, 100.0);
+  c.max_accel_mps2 = r.required_in_range<double>(limits, "max_accel_mps2", "limits", 0.01, 100.0);
+  c.max_yaw_rate_radps = r.required_in_range<double>(limits, "max_yaw_rate_degps", "limits", 1.0, 1000.0) * kDeg;
+  c.max_tilt_rad = r.required_in_range<double>(limits, "max_tilt_deg", "limits", 1.0, 89.0) * kDeg;
+  c.max_step_m = r.required_in_range<double>(limits, "max_step_m", "limits", 0.0, 5.0);
+  c.min_turn_radius_m = r.required_in_range<double>(limits, "min_turn_radius_m", "limits", 0.0, 100.0);
 
   c.model = read_robot_model(urdf_text, urdf_file, options);
   for (LidarMount& lidar : c.lidars) lidar.base_from_sensor = c.model.sensor(lidar.frame)->base_from_sensor;

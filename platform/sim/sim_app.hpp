@@ -36,10 +36,8 @@ class SimApp final : public Application {
   std::string report() const override;
   void write_artifacts(const std::string& out_dir) const override;
 
-  // For evaluation tools, between ticks. The platform and world are null under replay.
+  // For evaluation tools, between ticks. The platform is null under replay.
   const SimPlatform* platform() const noexcept { return platform_.get(); }
-  const World* world() const noexcept { return world_.get(); }
-  const RobotConfig& robot() const noexcept { return robot_; }
   const ShortRangeTask& short_range() const noexcept { return *short_range_; }
 
  private:

@@ -12,44 +12,41 @@ SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   const YAML::Node& root = r.root();
   r.allow_only(root, "", {"seed", "physics_hz", "lidar", "wheel_odometry", "imu", "lio", "recorder", "health"});
   constexpr double kDeg = std::numbers::pi / 180.0;
-  const auto number = [&](const YAML::Node& map, const char* key, const std::string& path, double low, double high) {
-    return r.in_range(map, key, path, r.required<double>(map, key, path), low, high);
-  };
   SimConfig c;
   c.text = text;
   c.file = file;
   c.seed = r.required<std::uint64_t>(root, "seed", "");
-  c.physics_hz = number(root, "physics_hz", "", 50, 2000);
+  c.physics_hz = r.required_in_range<double>(root, "physics_hz", "", 50, 2000);
 
   const YAML::Node lidar = r.map(root, "lidar", "");
   r.allow_only(lidar, "lidar", {"rotation_hz", "max_range_m", "range_noise_m", "dropout", "dust_max_range_m"});
-  c.lidar.rotation_hz = number(lidar, "rotation_hz", "lidar", 5, 20);
-  c.lidar.max_range_m = number(lidar, "max_range_m", "lidar", 1, 300);
-  c.lidar.range_noise_m = number(lidar, "range_noise_m", "lidar", 0, 1);
-  c.lidar.dropout = number(lidar, "dropout", "lidar", 0, 1);
-  c.lidar.dust_max_range_m = number(lidar, "dust_max_range_m", "lidar", 0.6, 100);
+  c.lidar.rotation_hz = r.required_in_range<double>(lidar, "rotation_hz", "lidar", 5, 20);
+  c.lidar.max_range_m = r.required_in_range<double>(lidar, "max_range_m", "lidar", 1, 300);
+  c.lidar.range_noise_m = r.required_in_range<double>(lidar, "range_noise_m", "lidar", 0, 1);
+  c.lidar.dropout = r.required_in_range<double>(lidar, "dropout", "lidar", 0, 1);
+  c.lidar.dust_max_range_m = r.required_in_range<double>(lidar, "dust_max_range_m", "lidar", 0.6, 100);
 
   const YAML::Node wheel = r.map(root, "wheel_odometry", "");
   r.allow_only(wheel, "wheel_odometry", {"rate_hz", "scale_error", "yaw_rate_bias_degps"});
-  c.odometry.wheel_rate_hz = number(wheel, "rate_hz", "wheel_odometry", 1, 1000);
-  c.odometry.wheel_scale_error = number(wheel, "scale_error", "wheel_odometry", -0.5, 0.5);
-  c.odometry.wheel_yaw_rate_bias_radps = number(wheel, "yaw_rate_bias_degps", "wheel_odometry", -10, 10) * kDeg;
+  c.odometry.wheel_rate_hz = r.required_in_range<double>(wheel, "rate_hz", "wheel_odometry", 1, 1000);
+  c.odometry.wheel_scale_error = r.required_in_range<double>(wheel, "scale_error", "wheel_odometry", -0.5, 0.5);
+  c.odometry.wheel_yaw_rate_bias_radps = r.required_in_range<double>(wheel, "yaw_rate_bias_degps", "wheel_odometry", -10, 10) * kDeg;
 
   const YAML::Node imu = r.map(root, "imu", "");
   r.allow_only(imu, "imu", {"rate_hz", "gyro_noise_degps", "attitude_noise_deg"});
-  c.odometry.imu_rate_hz = number(imu, "rate_hz", "imu", 1, 2000);
-  c.odometry.gyro_noise_radps = number(imu, "gyro_noise_degps", "imu", 0, 10) * kDeg;
-  c.odometry.attitude_noise_rad = number(imu, "attitude_noise_deg", "imu", 0, 10) * kDeg;
+  c.odometry.imu_rate_hz = r.required_in_range<double>(imu, "rate_hz", "imu", 1, 2000);
+  c.odometry.gyro_noise_radps = r.required_in_range<double>(imu, "gyro_noise_degps", "imu", 0, 10) * kDeg;
+  c.odometry.attitude_noise_rad = r.required_in_range<double>(imu, "attitude_noise_deg", "imu", 0, 10) * kDeg;
 
   const YAML::Node lio = r.map(root, "lio", "");
   r.allow_only(lio, "lio", {"rate_hz", "noise_m", "dust_noise_m", "dust_dropout", "dropout", "jump_every_s", "jump_m"});
-  c.odometry.lio_rate_hz = number(lio, "rate_hz", "lio", 1, 200);
-  c.odometry.lio_noise_m = number(lio, "noise_m", "lio", 0, 10);
-  c.odometry.lio_dust_noise_m = number(lio, "dust_noise_m", "lio", 0, 10);
-  c.odometry.lio_dust_dropout = number(lio, "dust_dropout", "lio", 0, 1);
-  c.odometry.lio_dropout = number(lio, "dropout", "lio", 0, 1);
-  c.odometry.lio_jump_every_s = number(lio, "jump_every_s", "lio", 0, 1e6);
-  c.odometry.lio_jump_m = number(lio, "jump_m", "lio", 0, 100);
+  c.odometry.lio_rate_hz = r.required_in_range<double>(lio, "rate_hz", "lio", 1, 200);
+  c.odometry.lio_noise_m = r.required_in_range<double>(lio, "noise_m", "lio", 0, 10);
+  c.odometry.lio_dust_noise_m = r.required_in_range<double>(lio, "dust_noise_m", "lio", 0, 10);
+  c.odometry.lio_dust_dropout = r.required_in_range<double>(lio, "dust_dropout", "lio", 0, 1);
+  c.odometry.lio_dropout = r.required_in_range<double>(lio, "dropout", "lio", 0, 1);
+  c.odometry.lio_jump_every_s = r.required_in_range<double>(lio, "jump_every_s", "lio", 0, 1e6);
+  c.odometry.lio_jump_m = r.required_in_range<double>(lio, "jump_m", "lio", 0, 100);
 
   c.health = parse_escalation_config(r);
   return c;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../support/demo_run.hpp"
+#include "../support/real_data.hpp"
 #include "../support/run_command.hpp"
 
 namespace {
@@ -90,12 +91,6 @@ TEST(Cli, DemoRecordsVerifiesAndSummarises) {
 
 namespace {
 
-// DESIGN.md §9: real inputs live outside the repository (TALUS_DATA_DIR overrides).
-std::string data_file(const std::string& relative) {
-  const char* env = std::getenv("TALUS_DATA_DIR");
-  return (env != nullptr && *env != '\0' ? std::string(env) : std::string(TALUS_DEFAULT_DATA_DIR)) + "/" + relative;
-}
-
 TEST(Cli, RobotInfoPrintsTheDerivedModel) {
   const Result husky = talus("robot-info --robot husky");
   EXPECT_EQ(husky.exit_code, 0) << husky.output;
@@ -106,9 +101,8 @@ TEST(Cli, RobotInfoPrintsTheDerivedModel) {
 }
 
 TEST(Cli, RobotInfoOnTheRealDescriptions) {
-  const std::string published = data_file("urdf/husky_as_published.urdf");
-  const std::string racecar = data_file("urdf/racecar.urdf");
-  if (!std::ifstream(published) || !std::ifstream(racecar)) GTEST_SKIP() << "real data absent: " << published;
+  TALUS_REQUIRE_DATA_FILE(published, "urdf/husky_as_published.urdf");
+  TALUS_REQUIRE_DATA_FILE(racecar, "urdf/racecar.urdf");
   // The file as distributed, its xacro substitution unexpanded, stops start-up.
   const Result bad = talus("robot-info --urdf " + published);
   EXPECT_EQ(bad.exit_code, 2);

@@ -5,41 +5,18 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "../support/real_data.hpp"
 #include "drivers/byte_order.hpp"
 
 namespace talus::drivers::test {
 
 using Bytes = std::vector<std::byte>;
-
-// DESIGN.md §9: real inputs live outside the repository.
-inline std::filesystem::path data_dir() {
-  const char* env = std::getenv("TALUS_DATA_DIR");
-  return env != nullptr && *env != '\0' ? std::filesystem::path(env)
-                                        : std::filesystem::path(TALUS_DEFAULT_DATA_DIR);
-}
-
-// The real file's path, or nullopt (the caller skips, naming it).
-inline std::optional<std::string> data_file(const std::string& relative) {
-  const auto path = data_dir() / relative;
-  if (!std::filesystem::is_regular_file(path)) return std::nullopt;
-  return path.string();
-}
-
-#define TALUS_REQUIRE_DATA_FILE(var, relative)                                             \
-  const auto var##_found = ::talus::drivers::test::data_file(relative);                    \
-  if (!var##_found) {                                                                      \
-    GTEST_SKIP() << "real data absent: " << (::talus::drivers::test::data_dir() / relative) \
-                 << " (set TALUS_DATA_DIR)";                                               \
-  }                                                                                        \
-  const std::string var = *var##_found
 
 inline Bytes read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
