@@ -2,7 +2,9 @@
 // What a costmap cell says (DESIGN.md §4): a cost 0-252 for traversable ground, LETHAL
 // for ground the platform must not enter, UNKNOWN where nothing was seen, and the reasons
 // behind it, so planners, recoveries and pictures can say why.
+#include <algorithm>
 #include <cstdint>
+#include <span>
 
 namespace talus::nav {
 
@@ -24,5 +26,25 @@ struct CellCost {
   std::uint8_t reasons = kReasonUnknown;
   bool operator==(const CellCost&) const = default;
 };
+
+// A cell's verdicts at every heading judged as one, as a planner without a heading must:
+// lethal if any heading is, unknown if none is known, else the worst known cost.
+inline CellCost worst_of(std::span<const CellCost> headings) noexcept {
+  std::uint8_t cost = 0, reasons = kReasonNone, lethal_reasons = kReasonNone;
+  bool known = false, any_lethal = false;
+  for (const CellCost& c : headings) {
+    if (c.cost == kCostLethal) {
+      any_lethal = true;
+      lethal_reasons |= c.reasons;
+    } else if (c.cost != kCostUnknown) {
+      known = true;
+      cost = std::max(cost, c.cost);
+      reasons |= c.reasons;
+    }
+  }
+  if (any_lethal) return {kCostLethal, lethal_reasons};
+  if (!known) return {kCostUnknown, kReasonUnknown};
+  return {cost, reasons};
+}
 
 }  // namespace talus::nav

@@ -7,22 +7,7 @@
 namespace talus::nav {
 
 CellCost Costmap::worst(std::size_t cell) const noexcept {
-  std::uint8_t cost = 0, reasons = kReasonNone, lethal_reasons = kReasonNone;
-  bool known = false, any_lethal = false;
-  for (std::size_t h = 0; h < kHeadings; ++h) {
-    const CellCost c = cells[cell * kHeadings + h];
-    if (c.cost == kCostLethal) {
-      any_lethal = true;
-      lethal_reasons |= c.reasons;
-    } else if (c.cost != kCostUnknown) {
-      known = true;
-      cost = std::max(cost, c.cost);
-      reasons |= c.reasons;
-    }
-  }
-  if (any_lethal) return {kCostLethal, lethal_reasons};
-  if (!known) return {kCostUnknown, kReasonUnknown};
-  return {cost, reasons};
+  return worst_of(std::span<const CellCost>(cells).subspan(cell * kHeadings, kHeadings));
 }
 
 ShortRangeLayer::ShortRangeLayer(const ShortRangeConfig& config)
@@ -31,6 +16,7 @@ ShortRangeLayer::ShortRangeLayer(const ShortRangeConfig& config)
       settler_(config.settling),
       shifted_(config.segmentation.max_points),
       labels_(config.segmentation.max_points),
+      labelled_(config.segmentation.max_points),
       ring_(std::max<std::size_t>(1, config.ring)) {
   const std::size_t side = config.settling.cells_per_side;
   for (Costmap& costmap : ring_) costmap.cells.assign(side * side * kHeadings, CellCost{});

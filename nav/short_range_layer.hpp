@@ -20,6 +20,7 @@
 
 #include "nav/cell_cost.hpp"
 #include "nav/ground_segmentation.hpp"
+#include "nav/labelled_point.hpp"
 #include "nav/settling.hpp"
 
 namespace talus::nav {
@@ -34,6 +35,7 @@ struct ShortRangeConfig {
 struct CostmapPose {
   double x_m = 0, y_m = 0, yaw_rad = 0;  // the robot in the odometry frame when it was taken
   std::int64_t stamp_ns = 0;
+  double z_m = 0;  // the robot frame's origin, for the layers that register scans in 3D
 };
 
 // One instantaneous costmap: cells_per_side^2 cells at every heading, centred on the robot.
@@ -63,6 +65,8 @@ class ShortRangeLayer {
   // age 0: the latest.
   const Costmap& at(std::size_t age) const noexcept { return ring_[(next_ + ring_.size() - 1 - age) % ring_.size()]; }
   std::uint64_t points_left_out() const noexcept { return points_left_out_; }
+  // The latest scan as the segmentation labelled it, in the robot frame.
+  std::span<const LabelledPoint> labelled() const noexcept { return {labelled_.data(), labelled_count_}; }
   const ShortRangeConfig& config() const noexcept { return config_; }
   std::size_t cells_per_side() const noexcept { return config_.settling.cells_per_side; }
 
@@ -78,6 +82,8 @@ class ShortRangeLayer {
   Settler settler_;
   std::vector<Shifted> shifted_;  // the scan about the lidar, for the segments
   std::vector<GroundLabel> labels_;
+  std::vector<LabelledPoint> labelled_;
+  std::size_t labelled_count_ = 0;
   std::vector<Costmap> ring_;
   Costmap fused_;
   std::size_t next_ = 0, filled_ = 0;
@@ -96,12 +102,15 @@ void ShortRangeLayer::update(std::span<const P> points, const CostmapPose& pose)
   settler_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double x = points[i].x_m, y = points[i].y_m;
+    const auto height = static_cast<float>(segmentation_.height_above_ground(i));
     if (labels_[i] == GroundLabel::kGround) {
       settler_.add_ground(x, y, points[i].z_m);
     } else if (labels_[i] == GroundLabel::kObstacle) {
-      settler_.add_obstacle(x, y, segmentation_.height_above_ground(i));
+      settler_.add_obstacle(x, y, height);
     }
+    labelled_[i] = {points[i].x_m, points[i].y_m, points[i].z_m, height, labels_[i]};
   }
+  labelled_count_ = n;
   settler_.build();
   settle_into_ring(pose);
 }
