@@ -11,6 +11,24 @@ short_range:                 # the instantaneous layer: the latest scan, in the 
   min_support_points: 3      # ground points under each quarter of the footprint
   surround_m: 0.5            # ground seen this close around an empty footprint: a hole
 
+mid_range:                   # the last scans registered with odometry, settled coarsely
+  resolution_m: 0.3
+  radius_m: 50.0
+  scans: 10                  # the window (a second of scans at 10 Hz)
+  noise_floor_m: 0.3         # clearance raised to this: smaller rocks are the short range's
+  max_roughness_m: 0.1
+  max_body_points: 4
+  min_support_points: 6
+  surround_m: 0.9
+
+long_range:                  # occupancy belief (log-odds, OctoMap's probabilities), walls only
+  resolution_m: 1.0
+  radius_m: 128.0            # the volume's half side
+  height_m: 32.0             # the volume's height, centred on the robot
+  max_range_m: 100.0         # returns beyond clear their ray this far
+  wall_height_m: 3.0         # occupied voxels stacked this high make a wall
+  merge_after_voxels: 2      # walk a ray back until it has run this far through cleared voxels; 0: every ray whole
+
 ground_segmentation:         # line fit in polar segments (nav/ground_segmentation.hpp)
   segments: 180
   bin_m: 0.8

@@ -9,7 +9,8 @@
 fifo_priority_max: 80
 
 rate_groups:
-  - name: sensing          # 50 Hz: drain the lidar and odometry ports, then (at 10 Hz) see
+  - name: sensing          # 50 Hz: drain the lidar and odometry ports, then (at 10 Hz) see;
+                           # the layers' heavy tasks take turns in different instances
     period_us: 20000
     cpu: 1
   - name: control          # 50 Hz: drive commands
@@ -34,6 +35,24 @@ tasks:
     offset: 2
     budget_us: 14000
     order: 2
+  - name: mid_range_scans  # each labelled scan and its pose into the mid-range window
+    group: sensing
+    divisor: 5
+    offset: 2
+    budget_us: 1000
+    order: 3
+  - name: long_range       # each scan into the occupancy volume; the wall grid
+    group: sensing
+    divisor: 5
+    offset: 3
+    budget_us: 8000        # tunnels: near walls make many rays; a 1 m climb re-projects every column
+    order: 4
+  - name: mid_range        # the window settled coarsely into the 50 m grid, at 2 Hz
+    group: sensing
+    divisor: 25
+    offset: 4
+    budget_us: 16000       # the VLP-16 mine: 14 ms median, 20 ms at the 99th percentile
+    order: 5
   - name: drive            # body velocity commands to the drive interface
     group: control
     budget_us: 1000

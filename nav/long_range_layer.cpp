@@ -20,13 +20,18 @@ LongRangeLayer::LongRangeLayer(const LongRangeConfig& config)
       wall_voxels_(std::max<std::int64_t>(2, std::llround(config.wall_height_m / config.resolution_m))),
       volume_({config.cells_high, config.cells_per_side, config.cells_per_side}, config.resolution_m, Voxel{}),
       walls_({config.cells_per_side, config.cells_per_side}, config.resolution_m, CellCost{}),
-      ray_points_(config.max_rays) {
+      ray_points_(config.max_rays),
+      dirty_(config.cells_per_side * config.cells_per_side, 1) {
   follow(0, 0, 0);
 }
 
 void LongRangeLayer::follow(double x_m, double y_m, double z_m) noexcept {
+  const std::int64_t bottom = volume_.origin()[0];
   volume_.centre_on({z_m, x_m, y_m});
+  // Columns that left went with the wall cells they project to; a vertical move changes
+  // every column.
   walls_.move_to({volume_.origin()[1], volume_.origin()[2]});
+  if (volume_.origin()[0] != bottom) std::fill(dirty_.begin(), dirty_.end(), 1);
 }
 
 const Voxel& LongRangeLayer::voxel_at(double x_m, double y_m, double z_m) const noexcept {
@@ -37,8 +42,10 @@ const Voxel& LongRangeLayer::voxel_at(double x_m, double y_m, double z_m) const 
 void LongRangeLayer::mark_end(const Lattice& end) noexcept {
   const Volume::Index i{end.z, end.x, end.y};
   if (!volume_.contains(i)) return;
-  Voxel& v = volume_.at(i);
+  const std::size_t slot = volume_.slot(i);
+  Voxel& v = volume_.at_slot(slot);
   if (v.touched == 2 * scan_) return;
+  dirty_[slot / volume_.sides()[0]] = 1;
   v.touched = 2 * scan_;
   v.log_odds = std::min(v.log_odds + hit_, max_);
   ++updates_;
@@ -49,10 +56,11 @@ void LongRangeLayer::clear_ray(double ox, double oy, double oz, double ex, doubl
   const std::uint32_t ended = 2 * scan_, cleared = 2 * scan_ + 1;
   const std::uint32_t merge_after = config_.merge_after_voxels;
   std::uint32_t through_cleared = 0;
-  const auto clear = [&](Voxel& v) {
+  const auto clear = [&](Voxel& v, std::size_t column) {
     if (v.touched == cleared) return merge_after == 0 || ++through_cleared < merge_after;
     through_cleared = 0;
     if (v.touched != ended) {
+      dirty_[column] = 1;
       v.touched = cleared;
       v.log_odds = std::max(v.log_odds + miss_, min_);
       ++updates_;
@@ -116,13 +124,13 @@ void LongRangeLayer::walk(const double (&a)[3], const double (&b)[3], bool from_
       t_next[d] = t_delta[d] = kNever;
     }
   }
-  const std::size_t stride[3] = {volume_.stride(0), volume_.stride(1), volume_.stride(2)};
   const std::size_t side[3] = {volume_.sides()[0], volume_.sides()[1], volume_.sides()[2]};
   bool first = true;
   while (true) {
     const bool at_last = at == last;
     if ((!first || from_a) && (!at_last || to_b)) {
-      if (!visit(volume_.at_slot(slot[0] * stride[0] + slot[1] * stride[1] + slot[2] * stride[2]))) return;
+      const std::size_t column = slot[1] + slot[2] * side[1];
+      if (!visit(volume_.at_slot(slot[0] + column * side[0]), column)) return;
     }
     if (at_last) return;
     first = false;
@@ -140,15 +148,17 @@ void LongRangeLayer::project() noexcept {
   const std::size_t high = volume_.sides()[0];
   const std::size_t columns = volume_.sides()[1] * volume_.sides()[2];
   // Column (slot x, slot y) of the volume is cell (slot x, slot y) of the wall grid: both
-  // wrap the same lattice coordinates with the same sides.
+  // wrap the same lattice coordinates with the same sides. Slots wrap, so a column's
+  // bottom is the slot of the window's lowest z.
+  const std::size_t bottom = volume_.wrap(volume_.origin()[0], 0);
   for (std::size_t column = 0; column < columns; ++column) {
+    if (dirty_[column] == 0) continue;
+    dirty_[column] = 0;
     const Voxel* v = &volume_.at_slot(column * high);
     bool known = false;
     std::int64_t run = 0, longest = 0;
-    // Slots wrap, so the column's bottom is the slot of the window's lowest z.
-    const std::size_t bottom = volume_.wrap(volume_.origin()[0], 0);
-    for (std::size_t k = 0; k < high; ++k) {
-      const Voxel& voxel = v[(bottom + k) % high];
+    for (std::size_t k = 0, z = bottom; k < high; ++k, z = z + 1 == high ? 0 : z + 1) {
+      const Voxel& voxel = v[z];
       known = known || voxel.known();
       run = voxel.occupied() ? run + 1 : 0;
       longest = std::max(longest, run);

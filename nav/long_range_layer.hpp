@@ -68,8 +68,9 @@ class LongRangeLayer {
   // Non-finite points are skipped; rays are walked only inside the volume.
   template <class P>
   void insert(std::span<const P> points, double origin_x_m, double origin_y_m, double origin_z_m) noexcept;
-  // The wall grid from the volume as it is now: LETHAL (step) where a column holds a
-  // wall, 0 where anything of it is known, UNKNOWN elsewhere.
+  // The wall grid brought up to date with the volume: LETHAL (step) where a column holds
+  // a wall, 0 where anything of it is known, UNKNOWN elsewhere. Only the columns scans
+  // have touched since the last projection are looked at again.
   void project() noexcept;
 
   const Volume& volume() const noexcept { return volume_; }
@@ -97,7 +98,7 @@ class LongRangeLayer {
   // Clears the voxels from the origin's to the end's, the end's excluded, inside the volume.
   void clear_ray(double ox, double oy, double oz, double ex, double ey, double ez) noexcept;
   // Amanatides and Woo's walk from (ax, ay, az) towards (bx, by, bz) inside the volume:
-  // visit(voxel) for each voxel from a's (if `from_a`) to b's (if `to_b`), while it
+  // visit(voxel, its column's slot) for each voxel from a's (if `from_a`) to b's (if `to_b`), while it
   // returns true.
   template <class Visit>
   void walk(const double (&a)[3], const double (&b)[3], bool from_a, bool to_b, Visit visit) noexcept;
@@ -108,6 +109,7 @@ class LongRangeLayer {
   Volume volume_;
   Walls walls_;
   std::vector<std::uint32_t> ray_points_;  // this scan's returns whose rays are walked
+  std::vector<std::uint8_t> dirty_;        // per column slot: touched since the last projection
   std::uint32_t scan_ = 0;
   std::uint64_t updates_ = 0;
 };

@@ -22,8 +22,14 @@ std::optional<std::size_t> Schedule::find_task(const std::string& name) const {
 
 bool Schedule::chained(const std::string& upstream, const std::string& downstream) const {
   const auto up = find_task(upstream), down = find_task(downstream);
-  return up && down && tasks[*up].group == tasks[*down].group && *up < *down && tasks[*up].divisor == 1 &&
-         tasks[*down].offset % tasks[*up].divisor == 0;
+  return up && down && tasks[*up].group == tasks[*down].group && *up < *down &&
+         tasks[*down].divisor % tasks[*up].divisor == 0 &&
+         tasks[*down].offset % tasks[*up].divisor == tasks[*up].offset;
+}
+
+bool Schedule::one_thread(const std::string& a, const std::string& b) const {
+  const auto i = find_task(a), j = find_task(b);
+  return i && j && tasks[*i].group == tasks[*j].group;
 }
 
 namespace {

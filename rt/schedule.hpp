@@ -80,9 +80,12 @@ struct Schedule {
     return instance % task.divisor == task.offset;
   }
   std::optional<std::size_t> find_task(const std::string& name) const;
-  // Both tasks run in one rate group, `upstream` earlier in its chain and at least as often
-  // as `downstream`: the condition for handing data straight down the chain.
+  // Both tasks run in one rate group, `upstream` earlier in its chain and in every instance
+  // `downstream` runs in: the condition for handing data straight down the chain.
   bool chained(const std::string& upstream, const std::string& downstream) const;
+  // Both tasks run in one rate group, so one thread: either may read what the other left
+  // in an earlier instance (deterministically: the group's instances run in order).
+  bool one_thread(const std::string& a, const std::string& b) const;
 };
 
 // Checks every rule — harmonic periods, offset < divisor, budgets fitting the period in

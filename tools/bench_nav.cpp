@@ -214,16 +214,21 @@ void BM_OctoMapInsertPointCloud(benchmark::State& state) {
 }
 BENCHMARK(BM_OctoMapInsertPointCloud)->Arg(0)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond);
 
-// The wall projection of the whole 256 x 256 x 32 volume.
-void BM_LongRangeProject(benchmark::State& state) {
+// What the long_range task does per scan: follow the robot, insert, project the columns
+// the scan touched (256 x 256 x 32 voxels, rays to 100 m, merging after 2).
+void BM_LongRangeUpdate(benchmark::State& state) {
+  const std::vector<Point>& points = ring(state.range(0));
   LongRangeLayer layer(LongRangeConfig{});
-  layer.insert(std::span<const Point>(ring(16)), 0.0, 0.0, 0.0);
+  double x = 0;
   for (auto _ : state) {
+    x += 0.1;
+    layer.follow(x, 0.0, 0.0);
+    layer.insert(std::span<const Point>(points), 0.0, 0.0, 0.0);
     layer.project();
     benchmark::DoNotOptimize(layer.walls().at_slot(0));
   }
 }
-BENCHMARK(BM_LongRangeProject)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongRangeUpdate)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

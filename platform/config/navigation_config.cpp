@@ -1,27 +1,68 @@
 #include "platform/config/navigation_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "platform/config/config_reader.hpp"
 
 namespace talus::platform {
 
+namespace {
+
+void allow_sections(const ConfigReader& r) {
+  r.allow_only(r.root(), "", {"short_range", "mid_range", "long_range", "ground_segmentation"});
+}
+
+// What every layer's settling takes from the robot.
+nav::SettlingConfig robot_settling(const RobotConfig& robot) {
+  nav::SettlingConfig c;
+  c.length_m = robot.length_m;
+  c.width_m = robot.width_m;
+  c.clearance_m = robot.ground_clearance_m;
+  c.body_height_m = robot.height_m;
+  c.max_tilt_rad = robot.max_tilt_rad;
+  c.max_step_m = robot.max_step_m;
+  c.stair_mode = robot.stair_mode;
+  return c;
+}
+
+// A square grid of 2 * radius / resolution cells a side, rounded to even so that the
+// robot sits on a cell corner.
+std::size_t even_cells(double radius_m, double resolution_m) {
+  return 2 * static_cast<std::size_t>(std::lround(radius_m / resolution_m));
+}
+
+// resolution_m and radius_m of a layer's section: the grid its settling covers.
+void read_grid(const ConfigReader& r, const YAML::Node& node, const std::string& section, double max_resolution_m,
+               double max_radius_m, nav::SettlingConfig& settling) {
+  settling.resolution_m = r.required_in_range<double>(node, "resolution_m", section, 0.02, max_resolution_m);
+  const double radius_m = r.required_in_range<double>(node, "radius_m", section, 1.0, max_radius_m);
+  settling.cells_per_side = even_cells(radius_m, settling.resolution_m);
+}
+
+// What a layer's settling tolerates, from its section.
+void read_tolerances(const ConfigReader& r, const YAML::Node& node, const std::string& section,
+                     nav::SettlingConfig& settling) {
+  settling.max_roughness_m = r.required_in_range<double>(node, "max_roughness_m", section, 0.001, 1.0);
+  settling.max_body_points = r.required_in_range<std::uint32_t>(node, "max_body_points", section, 0, 10000);
+  settling.min_support_points = r.required_in_range<std::uint32_t>(node, "min_support_points", section, 1, 10000);
+  settling.surround_m = r.required_in_range<double>(node, "surround_m", section, 0.0, 10.0);
+}
+
+}  // namespace
+
 nav::ShortRangeConfig parse_short_range_config(const std::string& text, const std::string& file,
                                                const RobotConfig& robot) {
   const ConfigReader r(text, file);
-  r.allow_only(r.root(), "", {"short_range", "ground_segmentation"});
+  allow_sections(r);
   nav::ShortRangeConfig c;
+  c.settling = robot_settling(robot);
   const YAML::Node s = r.map(r.root(), "short_range", "");
   r.allow_only(s, "short_range", {"resolution_m", "radius_m", "ring", "max_roughness_m", "max_body_points",
                                   "min_support_points", "surround_m"});
-  c.settling.resolution_m = r.required_in_range<double>(s, "resolution_m", "short_range", 0.02, 1.0);
-  const double radius_m = r.required_in_range<double>(s, "radius_m", "short_range", 1.0, 50.0);
-  c.settling.cells_per_side = static_cast<std::size_t>(std::lround(2 * radius_m / c.settling.resolution_m));
+  read_grid(r, s, "short_range", 1.0, 50.0, c.settling);
   c.ring = r.required_in_range<std::uint32_t>(s, "ring", "short_range", 1, 100);
-  c.settling.max_roughness_m = r.required_in_range<double>(s, "max_roughness_m", "short_range", 0.001, 1.0);
-  c.settling.max_body_points = r.required_in_range<std::uint32_t>(s, "max_body_points", "short_range", 0, 1000);
-  c.settling.min_support_points = r.required_in_range<std::uint32_t>(s, "min_support_points", "short_range", 1, 1000);
-  c.settling.surround_m = r.required_in_range<double>(s, "surround_m", "short_range", 0.0, 5.0);
+  read_tolerances(r, s, "short_range", c.settling);
 
   const YAML::Node g = r.map(r.root(), "ground_segmentation", "");
   r.allow_only(g, "ground_segmentation", {"segments", "bin_m", "max_range_m", "max_slope", "max_fit_error_m",
@@ -40,13 +81,44 @@ nav::ShortRangeConfig parse_short_range_config(const std::string& text, const st
   c.segmentation.step_height_m = robot.max_step_m;
   c.sensor_x_m = lidar.x_m;
   c.sensor_y_m = lidar.y_m;
-  c.settling.length_m = robot.length_m;
-  c.settling.width_m = robot.width_m;
-  c.settling.clearance_m = robot.ground_clearance_m;
-  c.settling.body_height_m = robot.height_m;
-  c.settling.max_tilt_rad = robot.max_tilt_rad;
-  c.settling.max_step_m = robot.max_step_m;
-  c.settling.stair_mode = robot.stair_mode;
+  return c;
+}
+
+nav::MidRangeConfig parse_mid_range_config(const std::string& text, const std::string& file,
+                                           const RobotConfig& robot) {
+  const ConfigReader r(text, file);
+  allow_sections(r);
+  nav::MidRangeConfig c;
+  c.settling = robot_settling(robot);
+  const YAML::Node m = r.map(r.root(), "mid_range", "");
+  r.allow_only(m, "mid_range", {"resolution_m", "radius_m", "scans", "noise_floor_m", "max_roughness_m",
+                                "max_body_points", "min_support_points", "surround_m"});
+  read_grid(r, m, "mid_range", 2.0, 200.0, c.settling);
+  c.scans = r.required_in_range<std::uint32_t>(m, "scans", "mid_range", 1, 100);
+  const double noise_floor_m = r.required_in_range<double>(m, "noise_floor_m", "mid_range", 0.0, 2.0);
+  const double body_top_m = c.settling.clearance_m + c.settling.body_height_m;
+  c.settling.clearance_m = std::max(c.settling.clearance_m, noise_floor_m);
+  c.settling.body_height_m = std::max(body_top_m - c.settling.clearance_m, c.settling.resolution_m);
+  c.settling.max_step_m = std::max(c.settling.max_step_m, noise_floor_m);
+  read_tolerances(r, m, "mid_range", c.settling);
+  c.max_points_per_scan = nav::GroundSegmentationConfig{}.max_points;  // what the short range labels
+  return c;
+}
+
+nav::LongRangeConfig parse_long_range_config(const std::string& text, const std::string& file) {
+  const ConfigReader r(text, file);
+  allow_sections(r);
+  nav::LongRangeConfig c;
+  const YAML::Node l = r.map(r.root(), "long_range", "");
+  r.allow_only(l, "long_range", {"resolution_m", "radius_m", "height_m", "max_range_m", "wall_height_m",
+                                 "merge_after_voxels"});
+  c.resolution_m = r.required_in_range<double>(l, "resolution_m", "long_range", 0.1, 10.0);
+  c.cells_per_side = even_cells(r.required_in_range<double>(l, "radius_m", "long_range", 10.0, 1000.0), c.resolution_m);
+  c.cells_high = static_cast<std::size_t>(
+      std::lround(r.required_in_range<double>(l, "height_m", "long_range", 2.0, 200.0) / c.resolution_m));
+  c.max_range_m = r.required_in_range<double>(l, "max_range_m", "long_range", 1.0, 1000.0);
+  c.wall_height_m = r.required_in_range<double>(l, "wall_height_m", "long_range", 0.5, 50.0);
+  c.merge_after_voxels = r.required_in_range<std::uint32_t>(l, "merge_after_voxels", "long_range", 0, 1000);
   return c;
 }
 

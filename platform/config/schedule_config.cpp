@@ -68,7 +68,15 @@ void require_chain(const rt::Schedule& schedule, const std::string& file, const 
   if (!schedule.chained(upstream, downstream)) {
     throw ConfigException({{file, 0}, "tasks." + downstream,
                            "takes " + upstream + "'s output down the chain: both must be in one rate group, " +
-                               upstream + " first (lower order) and running every instance"});
+                               upstream + " first (lower order) and running in every instance " + downstream + " runs in"});
+  }
+}
+
+void require_one_thread(const rt::Schedule& schedule, const std::string& file, const std::string& writer,
+                        const std::string& reader) {
+  if (!schedule.one_thread(writer, reader)) {
+    throw ConfigException({{file, 0}, "tasks." + reader,
+                           "reads what " + writer + " leaves between instances: both must be in one rate group"});
   }
 }
 

@@ -17,5 +17,8 @@ rt::Schedule load_validated_schedule(const std::string& text, const std::string&
 // LET channel) requires them chained in one rate group; throws ConfigException otherwise.
 void require_chain(const rt::Schedule& schedule, const std::string& file, const std::string& upstream,
                    const std::string& downstream);
+// Throws ConfigException unless `writer` and `reader` run in one rate group.
+void require_one_thread(const rt::Schedule& schedule, const std::string& file, const std::string& writer,
+                        const std::string& reader);
 
 }  // namespace talus::platform

@@ -61,7 +61,12 @@ void paint_cells(RgbImage& image, int left, std::size_t side, Paint colour_of) {
 
 }  // namespace
 
-void write_costmap_png(const std::string& path, const nav::Costmap& costmap, std::size_t cells_per_side,
+std::string short_range_title(const nav::Costmap& costmap) {
+  return "SHORT RANGE  SCAN " + std::to_string(costmap.sequence);
+}
+
+void write_costmap_png(const std::string& path, const std::string& title, const nav::Costmap& costmap,
+                       std::size_t cells_per_side,
                        double resolution_m, const HazardMap* truth, const TruePose* pose) {
   const int panel = static_cast<int>(cells_per_side) * kCellPx;
   const bool with_truth = truth != nullptr && pose != nullptr;
@@ -70,10 +75,10 @@ void write_costmap_png(const std::string& path, const nav::Costmap& costmap, std
   paint_cells(image, kMarginPx, cells_per_side, [&](std::size_t cx, std::size_t cy) {
     return verdict_colour(costmap.worst(cy * cells_per_side + cx));
   });
-  char title[160];
-  std::snprintf(title, sizeof title, "SHORT RANGE  SCAN %llu  %.1f M A SIDE",
-                static_cast<unsigned long long>(costmap.sequence), resolution_m * static_cast<double>(cells_per_side));
-  image.text(kMarginPx, 6, title, kInk, 2);
+  char heading[200];
+  std::snprintf(heading, sizeof heading, "%s  %.0f M A SIDE", title.c_str(),
+                resolution_m * static_cast<double>(cells_per_side));
+  image.text(kMarginPx, 6, heading, kInk, 2);
   if (with_truth) {
     const double c = std::cos(pose->yaw_rad), s = std::sin(pose->yaw_rad);
     const double half = 0.5 * resolution_m * static_cast<double>(cells_per_side);

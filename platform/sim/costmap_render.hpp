@@ -1,5 +1,6 @@
 #pragma once
-// A picture of a short-range costmap, the robot at its centre heading up the page, each
+// A picture of a costmap, the robot at its centre heading up the page (for the grids of
+// the odometry frame, +x up the page), each
 // cell coloured by its worst heading's verdict and reason: purple negative (a hole or a
 // drop), red step (something inside the body), orange slope, yellow roughness, green to
 // white traversable by cost, grey unknown (pale purple when it may be a hole). Beside it,
@@ -14,7 +15,12 @@ namespace talus::platform::sim {
 
 // `truth` and `pose` (the robot's true pose at the scan) together, or neither. Throws
 // std::runtime_error naming the path when it cannot be written.
-void write_costmap_png(const std::string& path, const nav::Costmap& costmap, std::size_t cells_per_side,
+// `title` goes above the costmap, in capitals (the picture's font has no lower case).
+void write_costmap_png(const std::string& path, const std::string& title, const nav::Costmap& costmap,
+                       std::size_t cells_per_side,
                        double resolution_m, const HazardMap* truth = nullptr, const TruePose* pose = nullptr);
+
+// "SHORT RANGE  SCAN n": the title of a short-range costmap's picture.
+std::string short_range_title(const nav::Costmap& costmap);
 
 }  // namespace talus::platform::sim

@@ -22,6 +22,28 @@ namespace {
 // Route points along the scripted drive: dense enough for a 1 m lookahead.
 constexpr double kRouteStepS = 0.25;
 
+// A rolling grid of the odometry frame drawn as a costmap centred on the window, +x up,
+// beside the ground truth. `headings(cell)` gives a cell's verdict at every heading.
+template <class Grid, class Headings>
+void write_grid_png(const std::string& path, const std::string& title, const Grid& grid, Headings headings,
+                    const HazardMap& hazards) {
+  const std::size_t side = grid.sides()[0];
+  nav::Costmap costmap;
+  costmap.cells.resize(side * side * nav::kHeadings);
+  for (std::size_t cy = 0; cy < side; ++cy) {
+    for (std::size_t cx = 0; cx < side; ++cx) {
+      const auto cell = headings(grid.get({grid.origin()[0] + static_cast<std::int64_t>(cx),
+                                           grid.origin()[1] + static_cast<std::int64_t>(cy)}));
+      std::copy(cell.begin(), cell.end(), costmap.cells.begin() + static_cast<std::ptrdiff_t>((cy * side + cx) * nav::kHeadings));
+    }
+  }
+  const double half = 0.5 * grid.resolution_m() * static_cast<double>(side);
+  TruePose centre;
+  centre.x_m = static_cast<double>(grid.origin()[0]) * grid.resolution_m() + half;
+  centre.y_m = static_cast<double>(grid.origin()[1]) * grid.resolution_m() + half;
+  write_costmap_png(path, title, costmap, side, grid.resolution_m(), &hazards, &centre);
+}
+
 std::string json_string(const char* text) {
   std::string out = "\"";
   for (const char* c = text; *c != '\0'; ++c) {
@@ -33,8 +55,9 @@ std::string json_string(const char* text) {
 }  // namespace
 
 const std::vector<std::string>& SimApp::task_names() {
-  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "short_range", "drive",
-                                                 rt::HealthTask::kName};
+  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "short_range",
+                                                 "mid_range_scans", "mid_range",       "long_range",
+                                                 "drive",           rt::HealthTask::kName};
   return names;
 }
 
@@ -49,6 +72,9 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   schedule_ = load_validated_schedule(table.text, table.file, task_names());
   require_chain(schedule_, table.file, "odometry_ingest", "lidar_ingest");
   require_chain(schedule_, table.file, "lidar_ingest", "short_range");
+  require_chain(schedule_, table.file, "short_range", "mid_range_scans");
+  require_one_thread(schedule_, table.file, "mid_range_scans", "mid_range");
+  require_chain(schedule_, table.file, "lidar_ingest", "long_range");
   config_ = parse_sim_config(config.text, config.file);
   robot_ = parse_robot_config(robot.text, robot.file, urdf.text, urdf.file);
   const std::uint64_t seed = header.seed != 0 ? header.seed : config_.seed;
@@ -69,6 +95,10 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   lidar_ = std::make_unique<LidarIngestTask>(journal, robot_, lidar_period_ns, *odometry_, lidar_sources);
   short_range_ = std::make_unique<ShortRangeTask>(
       journal, parse_short_range_config(navigation.text, navigation.file, robot_), *lidar_, *odometry_);
+  mid_range_ = std::make_unique<MidRangeTask>(journal, parse_mid_range_config(navigation.text, navigation.file, robot_),
+                                              *short_range_);
+  long_range_ = std::make_unique<LongRangeTask>(journal, parse_long_range_config(navigation.text, navigation.file),
+                                                robot_, *lidar_, *odometry_);
   std::vector<nav::RoutePoint> route;
   for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
   drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
@@ -83,6 +113,9 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
       schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
                                                      {"lidar_ingest", lidar_.get()},
                                                      {"short_range", short_range_.get()},
+                                                     {"mid_range_scans", &mid_range_->scans()},
+                                                     {"mid_range", mid_range_.get()},
+                                                     {"long_range", long_range_.get()},
                                                      {"drive", drive_.get()},
                                                      {rt::HealthTask::kName, health_.get()}}));
   health_->attach(*executive_);
@@ -188,12 +221,27 @@ void SimApp::write_artifacts(const std::string& out_dir) const {
   const HazardMap hazards = compute_hazard_map(*world_, envelope, options);
   write_hazard_pgm(out_dir + "/hazards.pgm", hazards);
   render_map_png(out_dir + "/map.png", *world_, &hazards, platform_->path(), marks);
-  // The short-range layer as the run left it, beside the ground truth.
+  // The three layers as the run left them, beside the ground truth.
   const nav::ShortRangeLayer& layer = short_range_->layer();
   TruePose truth;
   if (layer.size() > 0 && platform_->true_pose_at(layer.fused().pose.stamp_ns, truth)) {
-    write_costmap_png(out_dir + "/short_range.png", layer.fused(), layer.cells_per_side(),
-                      layer.config().settling.resolution_m, &hazards, &truth);
+    write_costmap_png(out_dir + "/short_range.png", short_range_title(layer.fused()), layer.fused(),
+                      layer.cells_per_side(), layer.config().settling.resolution_m, &hazards, &truth);
+  }
+  const nav::MidRangeLayer& mid = mid_range_->layer();
+  if (mid.updates() > 0) {
+    write_grid_png(out_dir + "/mid_range.png", "MID RANGE  " + std::to_string(mid.updates()) + " UPDATES", mid.grid(),
+                   [](const nav::MidRangeLayer::Headings& cell) { return cell; }, hazards);
+  }
+  const nav::LongRangeLayer& far = long_range_->layer();
+  if (far.scans() > 0) {
+    write_grid_png(out_dir + "/long_range.png", "LONG RANGE WALLS  " + std::to_string(far.scans()) + " SCANS",
+                   far.walls(), [](const nav::CellCost& cell) {
+                     nav::MidRangeLayer::Headings all;
+                     all.fill(cell);
+                     return all;
+                   },
+                   hazards);
   }
 }
 

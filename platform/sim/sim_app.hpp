@@ -8,6 +8,8 @@
 
 #include "platform/application.hpp"
 #include "platform/robot/robot_config.hpp"
+#include "platform/sim/long_range_task.hpp"
+#include "platform/sim/mid_range_task.hpp"
 #include "platform/sim/navigation_tasks.hpp"
 #include "platform/sim/short_range_task.hpp"
 #include "platform/sim/sim_config.hpp"
@@ -50,6 +52,8 @@ class SimApp final : public Application {
   std::unique_ptr<OdometryIngestTask> odometry_;
   std::unique_ptr<LidarIngestTask> lidar_;
   std::unique_ptr<ShortRangeTask> short_range_;
+  std::unique_ptr<MidRangeTask> mid_range_;
+  std::unique_ptr<LongRangeTask> long_range_;
   std::unique_ptr<DriveTask> drive_;
   std::unique_ptr<rt::HealthTask> health_;
   std::unique_ptr<rt::Executive> executive_;

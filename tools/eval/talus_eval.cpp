@@ -193,7 +193,8 @@ int traversability_command(int argc, char** argv) {
       talus::rt::allocation_counter::disarm();
       char name[64];
       std::snprintf(name, sizeof name, "/costmap_%05llu.png", static_cast<unsigned long long>(costmap.sequence));
-      talus::platform::sim::write_costmap_png(*out + name, costmap, layer.cells_per_side(),
+      talus::platform::sim::write_costmap_png(*out + name, talus::platform::sim::short_range_title(costmap), costmap,
+                                              layer.cells_per_side(),
                                               layer.config().settling.resolution_m, &hazards, &truth);
       talus::rt::allocation_counter::arm();
     }
