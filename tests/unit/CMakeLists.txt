@@ -40,3 +40,4 @@ talus_test(rolling_grid_test SOURCES rolling_grid_test.cpp LIBS talus_nav talus_
 find_package(octomap REQUIRED)
 talus_test(long_range_test SOURCES long_range_test.cpp LIBS talus_nav talus_drivers talus_rt octomap ${TALUS_MALLOC_INTERPOSER})
 talus_test(mid_range_test SOURCES mid_range_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
+talus_test(navigation_config_test SOURCES navigation_config_test.cpp LIBS talus_platform)

@@ -1,0 +1,60 @@
+// config/navigation.yaml with the Husky: each layer's configuration as derived (the
+// mid-range clearance raised to the noise floor with the body's top kept, even grids),
+// and a bad value stopping start-up with file, line and key.
+#include "platform/config/navigation_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "platform/config/config_reader.hpp"
+
+namespace talus::platform {
+namespace {
+
+const std::string kFile = std::string(TALUS_SOURCE_DIR) + "/config/navigation.yaml";
+
+RobotConfig husky() { return parse_robot_config(read_robot_files(std::string(TALUS_SOURCE_DIR) + "/config/robots/husky.yaml")); }
+
+TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
+  const std::string text = read_config_text(kFile);
+  const RobotConfig robot = husky();
+  const nav::ShortRangeConfig short_range = parse_short_range_config(text, kFile, robot);
+  EXPECT_EQ(short_range.settling.cells_per_side, 200u);
+  EXPECT_DOUBLE_EQ(short_range.settling.clearance_m, robot.ground_clearance_m);
+
+  const nav::MidRangeConfig mid = parse_mid_range_config(text, kFile, robot);
+  EXPECT_EQ(mid.settling.cells_per_side, 334u);
+  EXPECT_EQ(mid.scans, 10u);
+  EXPECT_DOUBLE_EQ(mid.settling.clearance_m, 0.3);
+  EXPECT_DOUBLE_EQ(mid.settling.clearance_m + mid.settling.body_height_m,
+                   std::max(robot.ground_clearance_m + robot.height_m, 0.3 + 0.3));
+  EXPECT_DOUBLE_EQ(mid.settling.max_step_m, 0.3);
+
+  const nav::LongRangeConfig far = parse_long_range_config(text, kFile);
+  EXPECT_EQ(far.cells_per_side, 256u);
+  EXPECT_EQ(far.cells_high, 32u);
+  EXPECT_EQ(far.merge_after_voxels, 2u);
+}
+
+TEST(NavigationConfig, ABadValueNamesFileLineAndKey) {
+  std::string text = read_config_text(kFile);
+  const std::string good = "  scans: 10", bad = "  scans: 0 ";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good.size(), bad);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  try {
+    parse_mid_range_config(text, "navigation.yaml", husky());
+    FAIL() << "accepted scans: 0";
+  } catch (const ConfigException& e) {
+    EXPECT_EQ(e.error().where.line, line);
+    EXPECT_EQ(e.error().key, "mid_range.scans");
+    EXPECT_EQ(std::string(e.what()).rfind("navigation.yaml:" + std::to_string(line) + ": mid_range.scans", 0), 0u)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace talus::platform
