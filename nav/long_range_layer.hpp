@@ -75,7 +75,6 @@ class LongRangeLayer {
 
   const Volume& volume() const noexcept { return volume_; }
   const Walls& walls() const noexcept { return walls_; }
-  const LongRangeConfig& config() const noexcept { return config_; }
   // The voxel holding a point of the odometry frame (an unobserved one outside).
   const Voxel& voxel_at(double x_m, double y_m, double z_m) const noexcept;
   std::uint64_t scans() const noexcept { return scan_; }

@@ -49,7 +49,6 @@ class MidRangeLayer {
   std::size_t scans_in_window() const noexcept { return filled_; }
   std::uint64_t updates() const noexcept { return updates_; }
   std::uint64_t points_left_out() const noexcept { return points_left_out_; }
-  const MidRangeConfig& config() const noexcept { return config_; }
 
  private:
   struct WindowScan {

@@ -55,13 +55,12 @@ class RollingGrid {
     for (std::size_t d = 0; d < D; ++d) s += wrap(i[d], d) * strides_[d];
     return s;
   }
-  // The slot along axis `d` of lattice coordinate `i_d`; with stride(d), what a ray walk
-  // needs to step from slot to slot without a division per step.
+  // The slot along axis `d` of lattice coordinate `i_d` (a ray walk steps from it without
+  // a division per step).
   std::size_t wrap(std::int64_t i_d, std::size_t d) const noexcept {
     const auto side = static_cast<std::int64_t>(sides_[d]);
     return static_cast<std::size_t>(((i_d % side) + side) % side);
   }
-  std::size_t stride(std::size_t d) const noexcept { return strides_[d]; }
 
   T& at(const Index& i) noexcept { return cells_[slot(i)]; }
   const T& at(const Index& i) const noexcept { return cells_[slot(i)]; }
@@ -97,7 +96,6 @@ class RollingGrid {
     for (std::size_t d = 0; d < D; ++d) origin[d] = lattice(p[d]) - static_cast<std::int64_t>(sides_[d] / 2);
     move_to(origin);
   }
-  void clear() noexcept { std::fill(cells_.begin(), cells_.end(), empty_); }
 
  private:
   // Every cell whose slot along axis d is `s`.

@@ -14,7 +14,7 @@
 namespace talus::platform::sim {
 
 struct MidRangeSummary {
-  std::uint64_t updates;
+  std::uint64_t updates, points_left_out;
   std::int64_t stamp_ns;  // the latest scan of the window
   std::uint32_t scans_in_window, lethal, unknown, traversable;  // cells by their worst heading
 };
