@@ -18,8 +18,8 @@ MidRangeTask::MidRangeTask(rt::Journal& journal, const nav::MidRangeConfig& conf
 void MidRangeTask::step(const rt::TaskContext& context) {
   if (layer_.scans_in_window() > 0) {
     layer_.update();
-    summary_ = {layer_.updates(), layer_.points_left_out(), layer_.pose().stamp_ns, static_cast<std::uint32_t>(layer_.scans_in_window()), 0, 0,
-                0};
+    summary_ = {layer_.updates(), layer_.points_left_out(), layer_.pose().stamp_ns,
+                static_cast<std::uint32_t>(layer_.scans_in_window()), 0, 0, 0};
     const nav::MidRangeLayer::Grid& grid = layer_.grid();
     const std::size_t cells = grid.sides()[0] * grid.sides()[1];
     for (std::size_t slot = 0; slot < cells; ++slot) {

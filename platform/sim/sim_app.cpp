@@ -1,5 +1,6 @@
 #include "platform/sim/sim_app.hpp"
 
+#include <array>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,8 @@ void write_grid_png(const std::string& path, const std::string& title, const Gri
     for (std::size_t cx = 0; cx < side; ++cx) {
       const auto cell = headings(grid.get({grid.origin()[0] + static_cast<std::int64_t>(cx),
                                            grid.origin()[1] + static_cast<std::int64_t>(cy)}));
-      std::copy(cell.begin(), cell.end(), costmap.cells.begin() + static_cast<std::ptrdiff_t>((cy * side + cx) * nav::kHeadings));
+      const auto at = static_cast<std::ptrdiff_t>((cy * side + cx) * nav::kHeadings);
+      std::copy(cell.begin(), cell.end(), costmap.cells.begin() + at);
     }
   }
   const double half = 0.5 * grid.resolution_m() * static_cast<double>(side);
@@ -237,7 +239,7 @@ void SimApp::write_artifacts(const std::string& out_dir) const {
   if (far.scans() > 0) {
     write_grid_png(out_dir + "/long_range.png", "LONG RANGE WALLS  " + std::to_string(far.scans()) + " SCANS",
                    far.walls(), [](const nav::CellCost& cell) {
-                     nav::MidRangeLayer::Headings all;
+                     std::array<nav::CellCost, nav::kHeadings> all;  // a wall stands at every heading
                      all.fill(cell);
                      return all;
                    },
