@@ -31,6 +31,7 @@ struct Scan {
   std::uint32_t deskew_pose_misses = 0;  // columns de-skewed with a neighbour's pose
   std::uint32_t azimuth_gaps = 0;        // packets missing inside this scan
   std::uint32_t points_dropped = 0;      // echoes beyond the scan's capacity
+  std::uint32_t dim_returns = 0;         // echoes under the lidar's minimum intensity, dropped
   std::span<const ScanPoint> points;
 };
 

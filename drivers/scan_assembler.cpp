@@ -94,6 +94,11 @@ bool ScanAssembler::add_sequence(std::size_t index, std::int64_t packet_ns) noex
     if (firing_ns > last_firing_ns_) last_firing_ns_ = firing_ns;
     if (firing_ns > scan.end_time_ns) scan.end_time_ns = firing_ns;
     if (!r.valid) continue;
+    if (r.intensity < config_.min_intensity) {
+      ++scan.dim_returns;
+      ++counts_.dim_returns;
+      continue;
+    }
     if (scan_points_ == points.size()) {
       ++scan.points_dropped;
       ++counts_.points_dropped;

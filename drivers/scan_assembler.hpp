@@ -26,6 +26,9 @@ struct ScanAssemblerConfig {
   std::size_t ring_scans = 4;
   std::int64_t timeout_ns = 200'000'000;     // silence that ends the current scan
   std::int64_t rate_window_ns = 1'000'000'000;
+  // Echoes dimmer than this are dropped (and counted): dust, fog and spray return a small
+  // share of a pulse, a surface most of it. 0 keeps every echo.
+  std::uint8_t min_intensity = 0;
   Pose3 base_from_sensor{};  // the sensor's pose in the base frame (extrinsics)
 };
 
@@ -37,6 +40,7 @@ struct LidarHealth {
   std::uint64_t scans = 0;               // scans published
   std::uint64_t scans_overwritten = 0;   // published scans the consumer never took
   std::uint64_t points_dropped = 0;      // echoes beyond a scan's capacity
+  std::uint64_t dim_returns = 0;         // echoes under min_intensity: a rising share means dust
   std::uint64_t deskew_unavailable = 0;  // scans published without de-skew: no end pose
   std::uint64_t deskew_pose_misses = 0;  // columns de-skewed with a neighbour's pose
 };

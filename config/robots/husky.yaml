@@ -4,8 +4,9 @@ name: husky
 kind: skid_steer
 urdf: husky.urdf             # beside this file: body, contacts, sensor mounts
 base_link: base_link
-lidars:                      # each a URDF link; its mount comes from the joint chain
-  - {frame: velodyne, model: vlp16}
+lidars:                      # each a URDF link; its mount comes from the joint chain;
+                             # echoes under min_intensity (VLP-16 reflectivity: dust, fog) are dropped
+  - {frame: velodyne, model: vlp16, min_intensity: 5}
 limits:
   max_speed_mps: 1.0
   max_accel_mps2: 1.0

@@ -4,8 +4,9 @@ name: spot
 kind: legged
 urdf: spot.urdf             # beside this file: body, contacts, sensor mounts
 base_link: body
-lidars:                      # each a URDF link; its mount comes from the joint chain
-  - {frame: velodyne, model: vlp16}
+lidars:                      # each a URDF link; its mount comes from the joint chain;
+                             # echoes under min_intensity (VLP-16 reflectivity: dust, fog) are dropped
+  - {frame: velodyne, model: vlp16, min_intensity: 5}
 limits:
   max_speed_mps: 1.6
   max_accel_mps2: 1.5

@@ -4,9 +4,10 @@ name: telemax
 kind: tracked
 urdf: telemax.urdf             # beside this file: body, contacts, sensor mounts
 base_link: base_link
-lidars:                      # each a URDF link; its mount comes from the joint chain
-  - {frame: top_lidar, model: vlp16}
-  - {frame: front_lidar, model: vlp16}
+lidars:                      # each a URDF link; its mount comes from the joint chain;
+                             # echoes under min_intensity (VLP-16 reflectivity: dust, fog) are dropped
+  - {frame: top_lidar, model: vlp16, min_intensity: 5}
+  - {frame: front_lidar, model: vlp16, min_intensity: 5}
 settling: stair             # tracks bridge steps: judge the contact envelopes, not the mean plane
 limits:
   max_speed_mps: 1.1

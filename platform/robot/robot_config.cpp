@@ -86,12 +86,14 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
     const std::string path = "lidars[" + std::to_string(i) + "]";
     const YAML::Node lidar = lidars[i];
     if (!lidar.IsMap()) r.fail(lidar, path, "expected a map with frame and model");
-    r.allow_only(lidar, path, {"frame", "model", "beams", "lowest_deg", "highest_deg"});
+    r.allow_only(lidar, path, {"frame", "model", "beams", "lowest_deg", "highest_deg", "min_intensity"});
     const auto frame = r.required<std::string>(lidar, "frame", path);
     for (const LidarMount& other : c.lidars) {
       if (other.frame == frame) r.fail(lidar["frame"], path + ".frame", "'" + frame + "' carries another lidar already");
     }
-    c.lidars.push_back({frame, parse_lidar_model(r, lidar, path), {}});
+    const auto min_intensity = r.in_range<int>(lidar, "min_intensity", path,
+                                               r.optional<int>(lidar, "min_intensity", path, 0), 0, 255);
+    c.lidars.push_back({frame, parse_lidar_model(r, lidar, path), {}, static_cast<std::uint8_t>(min_intensity)});
     options.sensor_frames.push_back({frame, where(r, lidar["frame"])});
   }
 

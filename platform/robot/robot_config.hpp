@@ -18,6 +18,7 @@ struct LidarMount {
   std::string frame;  // the URDF link of the sensor's optical centre
   drivers::LidarModel model;
   drivers::RigidTransform base_from_sensor;  // through the URDF's joint chain
+  std::uint8_t min_intensity = 0;  // dimmer echoes (dust, fog) are dropped at ingest
 };
 
 struct RobotConfig {

@@ -79,8 +79,9 @@ std::string describe_robot(const RobotConfig& robot) {
   for (const LidarMount& lidar : robot.lidars) {
     const auto* first = lidar.model.elevation_deg.data();
     const auto [lowest, highest] = std::minmax_element(first, first + lidar.model.lasers);
-    print(out, "  lidar %-14s %s, %zu beams (%.1f .. %.1f deg)\n", lidar.frame.c_str(),
-          std::string(lidar.model.name).c_str(), lidar.model.lasers, *lowest, *highest);
+    print(out, "  lidar %-14s %s, %zu beams (%.1f .. %.1f deg), echoes under intensity %u dropped\n",
+          lidar.frame.c_str(), std::string(lidar.model.name).c_str(), lidar.model.lasers, *lowest, *highest,
+          unsigned{lidar.min_intensity});
   }
   print(out, "  wheel radius %.3f m, track width %.3f m, wheelbase %.3f m (from the contacts)\n", robot.wheel_radius_m,
         robot.track_width_m, robot.wheelbase_m);

@@ -107,6 +107,7 @@ LidarIngestTask::Lidar::Lidar(rt::Journal& journal, const LidarMount& mount, std
                 [&] {
                   drivers::ScanAssemblerConfig c;
                   c.base_from_sensor = mount.base_from_sensor.to_pose();
+                  c.min_intensity = mount.min_intensity;
                   return c;
                 }(),
                 &motion) {}

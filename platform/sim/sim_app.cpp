@@ -161,10 +161,11 @@ std::string SimApp::summary_fields() const {
   const RobotSim& robot = platform_->robot();
   const double km = robot.distance_m() / 1000.0;
   const std::size_t failures = robot.failures().size();
-  std::uint64_t lidar_scans = 0, lidar_malformed = 0;
+  std::uint64_t lidar_scans = 0, lidar_malformed = 0, lidar_dim = 0;
   for (std::size_t unit = 0; unit < lidar_->lidars(); ++unit) {
     lidar_scans += lidar_->health(unit).scans;
     lidar_malformed += lidar_->health(unit).decoder.malformed();
+    lidar_dim += lidar_->health(unit).dim_returns;
   }
   char buffer[1024];
   std::snprintf(buffer, sizeof buffer,
@@ -173,13 +174,14 @@ std::string SimApp::summary_fields() const {
                 "\n  \"recoveries_per_km\": 0.0,\n  \"critical_failures\": %zu,\n  \"critical_failures_per_km\": %.3f,"
                 "\n  \"lidar_scans\": %" PRIu64 ",\n  \"lidar_malformed_packets\": %" PRIu64
                 ",\n  \"odometry_malformed_datagrams\": %" PRIu64 ",\n  \"device_queue_drops\": %" PRIu64
-                ",\n  \"lidar_dust_returns\": %" PRIu64 ",\n  \"failures\": [",
+                ",\n  \"lidar_dust_returns\": %" PRIu64 ",\n  \"lidar_dim_returns_dropped\": %" PRIu64
+                ",\n  \"failures\": [",
                 platform_->goals_reached() == world_info_.goals.size() ? "true" : "false", platform_->goals_reached(),
                 world_info_.goals.size(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
                 robot.max_speed_reached_mps(), failures, km > 0 ? static_cast<double>(failures) / km : 0.0,
                 lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
-                platform_->dust_returns());
+                platform_->dust_returns(), lidar_dim);
   text += buffer;
   for (std::size_t i = 0; i < failures; ++i) {
     const Failure& f = robot.failures()[i];

@@ -286,6 +286,38 @@ TEST(ScanAssembler, ASlowConsumerLosesTheOldestScansCounted) {
   EXPECT_EQ(health.points_dropped, 5u * 18'800);
 }
 
+TEST(ScanAssembler, DropsAndCountsEchoesDimmerThanTheMinimum) {
+  ScanAssemblerConfig config;
+  config.min_intensity = 5;
+  ScanAssembler assembler(kVlp16, config);
+  // Every packet: 384 returns at intensity 100 but for three dust-like echoes (4, 3, 0),
+  // and one at exactly the minimum, which is kept.
+  const auto packet = [](std::uint64_t k) {
+    PacketBuilder b;
+    b.sweep(static_cast<std::uint32_t>((35'000 + 480 * k) % 36000), 40)
+        .all_points(2500, 100)
+        .point(0, 0, 2500, 4)
+        .point(3, 7, 2500, 3)
+        .point(11, 31, 2500, 0)
+        .point(5, 2, 2500, 5)
+        .timestamp(static_cast<std::uint32_t>(1'000'000 + k * kPacketNs / 1000));
+    return b.bytes();
+  };
+  Collected out;
+  for (std::uint64_t k = 0; k < 200; ++k) {
+    assembler.add_packet(packet(k), static_cast<std::int64_t>(k) * kPacketNs);
+    drain(assembler, out);
+  }
+  ASSERT_EQ(out.headers.size(), 3u);
+  // Scan 1 is a whole revolution: each block of 75 packets.
+  const Scan& scan = out.headers[1];
+  EXPECT_EQ(scan.dim_returns, 75u * 3);
+  EXPECT_EQ(out.points[1].size(), 75u * (384 - 3));
+  for (const ScanPoint& p : out.points[1]) EXPECT_GE(p.intensity, 5);
+  EXPECT_EQ(assembler.health().dim_returns, 200u * 3);
+  EXPECT_EQ(assembler.health().decoder.malformed(), 0u);
+}
+
 // Knows the pose only for a while.
 class PartialMotion final : public SensorMotion {
  public:

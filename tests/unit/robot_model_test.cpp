@@ -57,6 +57,7 @@ TEST(ShippedRobots, HuskyStandsOnFourWheelsWithItsLidarOnTheMast) {
   for (const ContactPoint& c : husky.model.contacts) EXPECT_NEAR(c.base_m.z, 0.0, kMicrometre);
   ASSERT_EQ(husky.lidars.size(), 1u);
   EXPECT_EQ(husky.lidars[0].model.name, "vlp16");
+  EXPECT_EQ(husky.lidars[0].min_intensity, 5);  // the simulator's dust echoes are dimmer
   const drivers::Pose3 mount = husky.lidars[0].base_from_sensor.to_pose();
   EXPECT_NEAR(mount.z_m, 0.55, kMicrometre);
   EXPECT_NEAR(mount.x_m, 0.0, kMicrometre);
@@ -284,7 +285,7 @@ TEST_F(UrdfMistakes, EachNamesWhereItIs) {
 // The robot's YAML: lidar models and frames, with file:line:key errors.
 std::string husky_yaml_with(const std::string& lidars) {
   std::string text = text_of(std::string(TALUS_SOURCE_DIR) + "/config/robots/husky.yaml");
-  const std::size_t at = text.find("  - {frame: velodyne, model: vlp16}");
+  const std::size_t at = text.find("  - {frame: velodyne, model: vlp16");
   text.replace(at, text.find('\n', at) + 1 - at, lidars);
   return text;
 }
@@ -301,22 +302,25 @@ TEST(RobotYaml, AnNbeamLidarTakesItsBeamsAndFieldOfView) {
   EXPECT_EQ(c.lidars[0].model.banks, 2u);
   EXPECT_DOUBLE_EQ(c.lidars[0].model.elevation_deg[0], -30.0);
   EXPECT_DOUBLE_EQ(c.lidars[0].model.elevation_deg[63], 10.0);
+  EXPECT_EQ(c.lidars[0].min_intensity, 0);  // every echo kept unless the YAML says
 }
 
 TEST(RobotYaml, LidarMistakesNameFileLineAndKey) {
   const auto error = [](const std::string& lidars) { return error_of([&] { parse_husky(husky_yaml_with(lidars)); }); };
-  // The lidars list starts on line 8.
+  // The lidars list starts on line 9.
   EXPECT_EQ(error("  - {frame: velodyne, model: vls16}\n"),
-            "husky.yaml:8: lidars[0].model: unknown lidar model 'vls16' (known: vlp16, hdl32e, nbeam)");
+            "husky.yaml:9: lidars[0].model: unknown lidar model 'vls16' (known: vlp16, hdl32e, nbeam)");
   EXPECT_EQ(error("  - {frame: velodyne, model: nbeam, beams: 100, lowest_deg: -25, highest_deg: 15}\n"),
-            "husky.yaml:8: lidars[0].beams: 100 beams: an N-beam lidar has 16, 32, 64, 96 or 128");
+            "husky.yaml:9: lidars[0].beams: 100 beams: an N-beam lidar has 16, 32, 64, 96 or 128");
   EXPECT_EQ(error("  - {frame: velodyne, model: nbeam, beams: 128, lowest_deg: 5, highest_deg: -5}\n"),
-            "husky.yaml:8: lidars[0].highest_deg: must be above lowest_deg (5.000000)");
+            "husky.yaml:9: lidars[0].highest_deg: must be above lowest_deg (5.000000)");
   EXPECT_EQ(error("  - {frame: velodyne, model: vlp16, beams: 16}\n"),
-            "husky.yaml:8: lidars[0].beams: only an nbeam lidar takes this key");
+            "husky.yaml:9: lidars[0].beams: only an nbeam lidar takes this key");
   EXPECT_EQ(error("  - {frame: velodyne, model: vlp16}\n  - {frame: velodyne, model: vlp16}\n"),
-            "husky.yaml:9: lidars[1].frame: 'velodyne' carries another lidar already");
-  EXPECT_EQ(error("  - {frame: lidar, model: vlp16}\n"), "husky.yaml:8: frame: no link 'lidar' in " +
+            "husky.yaml:10: lidars[1].frame: 'velodyne' carries another lidar already");
+  EXPECT_EQ(error("  - {frame: velodyne, model: vlp16, min_intensity: 256}\n"),
+            "husky.yaml:9: lidars[0].min_intensity: value 256 is outside [0, 255]");
+  EXPECT_EQ(error("  - {frame: lidar, model: vlp16}\n"), "husky.yaml:9: frame: no link 'lidar' in " +
                                                             std::string(TALUS_SOURCE_DIR) + "/config/robots/husky.urdf");
 }
 

@@ -108,6 +108,16 @@ TEST(SimScenario, TwoLidarsOnTheTelemaxEachRecordTheirOwnStream) {
   EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0);
 }
 
+TEST(SimScenario, DustEchoesAreDroppedAtIngestAndNothingElseIs) {
+  const std::string dir = fresh_dir("sim-dust");
+  ASSERT_EQ(record_sim(dir, std::string(TALUS_SOURCE_DIR) + "/tests/worlds/dust_cloud.yaml", "husky", 0, 3.0, false), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  // The simulated lidar returned dust (at intensity 3) on thousands of beams; the ingest
+  // dropped exactly those, below the Husky's min_intensity of 5, and no surface's echo.
+  EXPECT_GT(summary_number(summary, "lidar_dust_returns"), 10'000.0) << summary;
+  EXPECT_EQ(summary_number(summary, "lidar_dim_returns_dropped"), summary_number(summary, "lidar_dust_returns"));
+}
+
 TEST(SimScenario, UnknownWorldNameListsTheBuiltInOnes) {
   try {
     record_sim(fresh_dir("sim-unknown"), "moon", "husky");
