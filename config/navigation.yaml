@@ -33,7 +33,8 @@ ground_segmentation:         # line fit in polar segments (nav/ground_segmentati
   segments: 180
   bin_m: 0.8
   max_range_m: 40.0
-  max_slope: 0.15            # rise over run of a ground line
+  max_slope: 0.30            # rise over run of a ground line: the mine's 10-12° ramps (the
+                             # library default, 0.15, suits KITTI's streets and calls them obstacles)
   max_fit_error_m: 0.06
   max_jump_m: 0.05
   below_ground_m: 0.15       # ground this far below the line is still ground

@@ -79,21 +79,33 @@ void GroundSegmentation::fit_segment(std::size_t segment) noexcept {
   const std::size_t first = segment * bins_;
   std::fill_n(line_slope_.begin() + static_cast<std::ptrdiff_t>(first), bins_, std::numeric_limits<float>::quiet_NaN());
   const double ground_below_sensor = -config_.sensor_height_m;
+  // The segment's last ground line, which the next must continue.
+  bool have_ground = false;
+  double ground_slope = 0, ground_offset = 0;
   // Marks a fitted line's bins, widened by extend_bins, as ground there if it is ground.
   const auto commit = [&](const LineFit& fit, std::size_t from_bin, std::size_t to_bin) {
     double slope = 0, offset = 0, rms = 0;
     if (!fit.solve(slope, offset, rms)) return;
     if (std::abs(slope) > config_.max_slope) return;
-    if (std::abs(slope) < config_.flat_slope && std::abs(offset - ground_below_sensor) > config_.max_start_height_m) {
-      return;
-    }
-    // Nor may any line start higher or lower than the steepest ground could have taken it
-    // from below the sensor: a sloping tunnel roof seen between two rings is not ground.
     const double start_m = (static_cast<double>(from_bin) + 0.5) * config_.bin_m;
-    if (std::abs(slope * start_m + offset - ground_below_sensor) >
-        config_.max_start_height_m + config_.max_slope * start_m) {
-      return;
+    const double start_z = slope * start_m + offset;
+    if (have_ground) {
+      // Ground goes on from ground: a line must start near where the segment's last
+      // ground line reaches — the floor beyond the foot of a ramp the robot is on, far
+      // below the sensor's own ground, is; the top of a box or a car beside it is not.
+      if (std::abs(start_z - (ground_slope * start_m + ground_offset)) > config_.max_start_height_m) return;
+    } else {
+      // The first must start near the ground below the sensor if it is flat, and no
+      // higher or lower than the steepest ground could have taken it from there: a
+      // sloping tunnel roof seen between two rings is not ground.
+      if (std::abs(slope) < config_.flat_slope && std::abs(offset - ground_below_sensor) > config_.max_start_height_m) {
+        return;
+      }
+      if (std::abs(start_z - ground_below_sensor) > config_.max_start_height_m + config_.max_slope * start_m) return;
     }
+    have_ground = true;
+    ground_slope = slope;
+    ground_offset = offset;
     const std::size_t lo = from_bin > config_.extend_bins ? from_bin - config_.extend_bins : 0;
     const std::size_t hi = std::min(bins_ - 1, to_bin + config_.extend_bins);
     for (std::size_t bin = lo; bin <= hi; ++bin) {

@@ -1,5 +1,5 @@
 // Line-fit ground segmentation: analytic terrain labelled as it is (a plane at the sensor's
-// height, a gentle slope, a box, a wall, a steep ramp), its scoring against SemanticKITTI
+// height, a gentle slope, a box, a wall, a steep ramp, the floor beyond a ramp's foot), its scoring against SemanticKITTI
 // class ids, the real labelled KITTI scan, and no allocation per scan.
 #include "nav/ground_segmentation.hpp"
 
@@ -127,6 +127,38 @@ TEST(GroundSegmentation, ARampSteeperThanTheLimitIsObstacle) {
   EXPECT_EQ(ramp_ground, 0u);
 }
 
+TEST(GroundSegmentation, TheFloorBeyondTheFootOfARampTheRobotStandsOnIsGround) {
+  // The robot 4.6 m up a 12° ramp (the mine's): behind it the ramp runs down to a floor
+  // 0.98 m below its wheels, which a flat line starting near the sensor's ground cannot
+  // reach; it is ground because it continues the ramp's line. A 0.5 m box stands on it.
+  const double rise = std::tan(12.0 * std::numbers::pi / 180.0);
+  const auto terrain = [&](double x, double y) {
+    const double ground = std::max(x, -4.6) * rise;
+    return x > -8.5 && x < -7.5 && std::abs(y) < 0.5 ? ground + 0.5 : ground;
+  };
+  const auto points = ring_scan(0.55, terrain);
+  GroundSegmentationConfig config = config_at(0.55);
+  config.max_slope = 0.30;  // navigation.yaml's: ramps the platforms climb
+  GroundSegmentation segmentation(config);
+  const auto labels = label_all(segmentation, points);
+  std::size_t floor_points = 0, floor_ground = 0, box_points = 0, box_ground = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    if (p.x_m > -7.0f || p.x_m < -12.0f || std::abs(p.y_m) > 1.5f) continue;
+    if (p.z_m + 0.55f > -4.6f * static_cast<float>(rise) + 0.15f) {
+      ++box_points;
+      box_ground += labels[i] == GroundLabel::kGround;
+    } else if (p.x_m > -7.4f || p.x_m < -8.6f || std::abs(p.y_m) > 0.6f) {
+      ++floor_points;
+      floor_ground += labels[i] == GroundLabel::kGround;
+    }
+  }
+  ASSERT_GT(floor_points, 200u);
+  ASSERT_GT(box_points, 20u);
+  EXPECT_EQ(floor_ground, floor_points);
+  EXPECT_EQ(box_ground, 0u);
+}
+
 TEST(GroundSegmentation, PointsOutOfRangeOrNotFiniteAreUnknown) {
   std::vector<Point> points = {{100.0f, 0.0f, -1.0f}, {NAN, 0.0f, 0.0f}, {0.0f, INFINITY, 0.0f}};
   GroundSegmentation segmentation(config_at(1.0));
@@ -175,9 +207,9 @@ TEST(GroundSegmentationRealScan, KittiScanScoresAsRecorded) {
   segmentation.label(std::span<const drivers::CloudPoint>(cloud->points), std::span(labels));
   const eval::GroundScore s = eval::score_ground(labels, *classes);
   EXPECT_EQ(s.not_scored, 918u);
-  EXPECT_EQ(s.true_positives, 48'978u);
-  EXPECT_EQ(s.false_positives, 3'675u);
-  EXPECT_EQ(s.false_negatives, 1'218u);
+  EXPECT_EQ(s.true_positives, 49'537u);
+  EXPECT_EQ(s.false_positives, 3'407u);
+  EXPECT_EQ(s.false_negatives, 659u);
   EXPECT_GT(s.f1(), 0.95);
 }
 
@@ -188,7 +220,7 @@ TEST(TalusEvalGround, ScoresADirectoryAndEndsWithJson) {
   const auto run = testing::run_command(tool + "--dir " + dir + " --repeat 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
-  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9302, \"recall\": 0.9757, \"f1\": 0.9524, ", 0), 0u) << last;
+  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9356, \"recall\": 0.9869, \"f1\": 0.9606, ", 0), 0u) << last;
   // A label file that does not match its scan is refused with exit code 2.
   const auto mismatch = testing::run_command(tool + "--bin " + bin + " --label " + bin);
   EXPECT_EQ(mismatch.exit_code, 2);
