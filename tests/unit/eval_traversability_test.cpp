@@ -1,6 +1,7 @@
 // talus-eval traversability end to end: the Husky driven at the wall of the purpose-built
 // world; the short-range costmap, scored against the ground truth scan by scan, finds the
-// wall and calls little traversable ground lethal; the last line is the JSON record.
+// wall wherever it sees it and calls little traversable ground lethal; the last line is
+// the JSON record.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -19,10 +20,12 @@ TEST(TalusEvalTraversability, FindsTheWallAndEndsWithJson) {
   ASSERT_EQ(last.rfind("{\"costmaps\": ", 0), 0u) << last;
   using talus::testing::summary_number;
   EXPECT_GT(summary_number(last, "costmaps"), 100.0);
-  // The wall is an obstacle: most of its cells within 10 m are called lethal, the rest
-  // not yet seen; little of the open ground is called lethal.
-  EXPECT_GT(summary_number(last, "obstacle_recall"), 0.75);
-  EXPECT_LT(summary_number(last, "obstacle_recall") + summary_number(last, "obstacle_unknown"), 1.0001);
+  // The wall is an obstacle: of its cells within 10 m the costmap has seen, it calls all
+  // but a few lethal; little of the open ground is called lethal. The wall's far side
+  // and the ground behind it are never seen.
+  EXPECT_GT(summary_number(last, "obstacle_recall"), 0.99);
+  EXPECT_GT(summary_number(last, "obstacle_unknown"), 0.05);
+  EXPECT_GT(summary_number(last, "boundary_cells"), 0.0);
   EXPECT_LT(summary_number(last, "false_positive_rate"), 0.05);
   // Bad usage: exit code 2.
   EXPECT_EQ(talus::testing::run_command(tool + "--world moon").exit_code, 2);

@@ -133,10 +133,11 @@ int traversability_command(int argc, char** argv) {
   CommandLine cl("traversability",
                  "Drives the world's scripted route in the simulator (virtual time) and, at every\n"
                  "short-range costmap (the ring of the last second's scans, fused), compares each cell\n"
-                 "within the radius with the platform's\n"
-                 "ground-truth hazard map, the cell placed by the robot's true pose at the scan.\n"
-                 "Prints, per hazard kind, the recall of hazardous cells (called lethal) and the share\n"
-                 "left unknown, and the false-positive rate on traversable cells the costmap saw.",
+                 "within the radius with the platform's ground-truth hazard map, the cell placed by\n"
+                 "the robot's true pose at the scan; cells on the boundary between traversable and\n"
+                 "hazardous ground are not scored. Prints, per hazard kind, the share of its cells no\n"
+                 "return reached (unseen), the recall of the seen (called lethal) and the misses\n"
+                 "(called traversable), and the false-positive rate on traversable cells the costmap saw.",
                  {{"--world", "NAME|FILE", "built-in world or a world file (default mine)"},
                   {"--platform", "ROBOT", "built-in robot or a robot file (default husky)"},
                   {"--seed", "N", "seed for the world and the sensors' noise"},
@@ -173,8 +174,9 @@ int traversability_command(int argc, char** argv) {
        request.header.document("urdf").text});
   talus::platform::sim::HazardOptions options;
   options.body_height_m = robot.ground_clearance_m + robot.height_m;
-  const talus::platform::sim::HazardMap hazards = talus::platform::sim::compute_hazard_map(
+  const talus::platform::sim::HazardMap hazard_map = talus::platform::sim::compute_hazard_map(
       *world, {robot.length_m, robot.width_m, robot.ground_clearance_m, robot.max_step_m, robot.max_tilt_rad}, options);
+  const talus::eval::ScoredTruth hazards(hazard_map);
 
   talus::eval::TraversabilityScore score;
   std::uint64_t scored = 0;
@@ -195,7 +197,7 @@ int traversability_command(int argc, char** argv) {
       std::snprintf(name, sizeof name, "/costmap_%05llu.png", static_cast<unsigned long long>(costmap.sequence));
       talus::platform::sim::write_costmap_png(*out + name, talus::platform::sim::short_range_title(costmap), costmap,
                                               layer.cells_per_side(),
-                                              layer.config().settling.resolution_m, &hazards, &truth);
+                                              layer.config().settling.resolution_m, &hazard_map, &truth);
       talus::rt::allocation_counter::arm();
     }
   };
@@ -203,22 +205,26 @@ int traversability_command(int argc, char** argv) {
   if (!scratch.empty()) std::filesystem::remove_all(scratch);
   if (code != 0) return code;
 
-  std::printf("\ntraversability of %s for %s: %llu costmaps, cells within %.1f m\n", cl.value_or("--world", "mine").c_str(),
-              cl.value_or("--platform", "husky").c_str(), static_cast<unsigned long long>(score.costmaps), radius_m);
+  std::printf("\ntraversability of %s for %s: %llu costmaps, cells within %.1f m (%llu on hazard boundaries not scored)\n",
+              cl.value_or("--world", "mine").c_str(), cl.value_or("--platform", "husky").c_str(),
+              static_cast<unsigned long long>(score.costmaps), radius_m,
+              static_cast<unsigned long long>(score.boundary_cells));
   std::string json = "{\"costmaps\": " + std::to_string(score.costmaps);
-  for (std::size_t k = 1; k < score.by_hazard.size(); ++k) {
-    const auto kind = static_cast<Hazard>(k);
-    const talus::eval::HazardTally& t = score.by_hazard[k];
-    const double unknown = t.cells == 0 ? 0.0 : static_cast<double>(t.unknown) / static_cast<double>(t.cells);
-    std::printf("  %-12s %10llu cells  recall %6.2f %%  unknown %6.2f %%\n", talus::platform::sim::to_string(kind),
-                static_cast<unsigned long long>(t.cells), 100 * score.recall(kind), 100 * unknown);
-    char field[160];
-    std::snprintf(field, sizeof field, ", \"%s_cells\": %llu, \"%s_recall\": %.4f, \"%s_unknown\": %.4f",
-                  talus::platform::sim::to_string(kind), static_cast<unsigned long long>(t.cells),
-                  talus::platform::sim::to_string(kind), score.recall(kind), talus::platform::sim::to_string(kind), unknown);
+  const auto report = [&](const char* name, const talus::eval::HazardTally& t) {
+    std::printf("  %-12s %11llu cells  unseen %6.2f %%  recall of the seen %7.3f %%  called traversable %llu\n", name,
+                static_cast<unsigned long long>(t.cells), 100 * t.unknown_share(), 100 * t.recall(),
+                static_cast<unsigned long long>(t.missed()));
+    char field[200];
+    std::snprintf(field, sizeof field, ", \"%s_cells\": %llu, \"%s_recall\": %.5f, \"%s_unknown\": %.4f, \"%s_missed\": %llu",
+                  name, static_cast<unsigned long long>(t.cells), name, t.recall(), name, t.unknown_share(), name,
+                  static_cast<unsigned long long>(t.missed()));
     json += field;
+  };
+  for (std::size_t k = 1; k < score.by_hazard.size(); ++k) {
+    report(talus::platform::sim::to_string(static_cast<Hazard>(k)), score.by_hazard[k]);
   }
-  std::printf("  %-12s %10llu cells seen  false positives %6.2f %%\n", "traversable",
+  report("hazards", score.hazards());
+  std::printf("  %-12s %11llu cells seen  false positives %6.2f %%\n", "traversable",
               static_cast<unsigned long long>(score.safe_seen), 100 * score.false_positive_rate());
   const auto share = [&](std::size_t bit) {
     return score.safe_seen == 0 ? 0.0
@@ -227,10 +233,10 @@ int traversability_command(int argc, char** argv) {
   };
   std::printf("  %-12s false positives by reason: slope %.2f %%, step %.2f %%, negative %.2f %%, roughness %.2f %%\n",
               "", share(0), share(1), share(2), share(3));
-  std::printf("  all hazards: recall %.2f %%\n", 100 * score.recall());
   char tail[200];
-  std::snprintf(tail, sizeof tail, ", \"recall\": %.4f, \"safe_seen\": %llu, \"false_positive_rate\": %.4f}", score.recall(),
-                static_cast<unsigned long long>(score.safe_seen), score.false_positive_rate());
+  std::snprintf(tail, sizeof tail, ", \"boundary_cells\": %llu, \"safe_seen\": %llu, \"false_positive_rate\": %.4f}",
+                static_cast<unsigned long long>(score.boundary_cells), static_cast<unsigned long long>(score.safe_seen),
+                score.false_positive_rate());
   std::printf("%s%s\n", json.c_str(), tail);
   return 0;
 }

@@ -6,18 +6,50 @@ namespace talus::eval {
 
 using platform::sim::Hazard;
 
-double TraversabilityScore::recall() const noexcept {
-  std::uint64_t cells = 0, lethal = 0;
-  for (std::size_t k = 1; k < by_hazard.size(); ++k) {
-    cells += by_hazard[k].cells;
-    lethal += by_hazard[k].lethal;
+ScoredTruth::ScoredTruth(const platform::sim::HazardMap& hazards)
+    : hazards_(hazards), boundary_(hazards.cells.size(), false) {
+  const std::size_t nx = hazards.cells_x, ny = hazards.cells_y;
+  const auto safe = [&](std::size_t ix, std::size_t iy) { return hazards.cells[iy * nx + ix] == Hazard::kSafe; };
+  for (std::size_t iy = 0; iy < ny; ++iy) {
+    for (std::size_t ix = 0; ix < nx; ++ix) {
+      const bool here = safe(ix, iy);
+      for (std::size_t jy = iy > 0 ? iy - 1 : 0; jy <= std::min(iy + 1, ny - 1) && !boundary_[iy * nx + ix]; ++jy) {
+        for (std::size_t jx = ix > 0 ? ix - 1 : 0; jx <= std::min(ix + 1, nx - 1); ++jx) {
+          if (safe(jx, jy) != here) {
+            boundary_[iy * nx + ix] = true;
+            break;
+          }
+        }
+      }
+    }
   }
-  return cells == 0 ? 1.0 : static_cast<double>(lethal) / static_cast<double>(cells);
 }
 
-double TraversabilityScore::recall(Hazard kind) const noexcept {
-  const HazardTally& t = by_hazard[static_cast<std::size_t>(kind)];
-  return t.cells == 0 ? 1.0 : static_cast<double>(t.lethal) / static_cast<double>(t.cells);
+std::optional<ScoredTruth::Cell> ScoredTruth::at(double x_m, double y_m) const noexcept {
+  const double fx = (x_m - hazards_.origin_x_m) / hazards_.resolution_m;
+  const double fy = (y_m - hazards_.origin_y_m) / hazards_.resolution_m;
+  if (!(fx >= 0 && fy >= 0 && fx < hazards_.cells_x && fy < hazards_.cells_y)) return std::nullopt;
+  const std::size_t i = static_cast<std::size_t>(fy) * hazards_.cells_x + static_cast<std::size_t>(fx);
+  return Cell{hazards_.cells[i], boundary_[i]};
+}
+
+double HazardTally::recall() const noexcept {
+  const std::uint64_t seen = cells - unknown;
+  return seen == 0 ? 1.0 : static_cast<double>(lethal) / static_cast<double>(seen);
+}
+
+double HazardTally::unknown_share() const noexcept {
+  return cells == 0 ? 0.0 : static_cast<double>(unknown) / static_cast<double>(cells);
+}
+
+HazardTally TraversabilityScore::hazards() const noexcept {
+  HazardTally all;
+  for (std::size_t k = 1; k < by_hazard.size(); ++k) {
+    all.cells += by_hazard[k].cells;
+    all.lethal += by_hazard[k].lethal;
+    all.unknown += by_hazard[k].unknown;
+  }
+  return all;
 }
 
 double TraversabilityScore::false_positive_rate() const noexcept {
@@ -25,7 +57,7 @@ double TraversabilityScore::false_positive_rate() const noexcept {
 }
 
 void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, double resolution_m,
-                   const platform::sim::TruePose& truth, const platform::sim::HazardMap& hazards, double radius_m,
+                   const platform::sim::TruePose& truth, const ScoredTruth& hazards, double radius_m,
                    TraversabilityScore& score) noexcept {
   ++score.costmaps;
   const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
@@ -35,10 +67,15 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
       const double x = (static_cast<double>(cx) + 0.5) * resolution_m - half;
       const double y = (static_cast<double>(cy) + 0.5) * resolution_m - half;
       if (x * x + y * y > radius_m * radius_m) continue;
-      const auto truth_here = hazards.at(truth.x_m + c * x - s * y, truth.y_m + s * x + c * y);
+      const double wx = truth.x_m + c * x - s * y, wy = truth.y_m + s * x + c * y;
+      const auto truth_here = hazards.at(wx, wy);
       if (!truth_here) continue;
+      if (truth_here->boundary) {
+        ++score.boundary_cells;
+        continue;
+      }
       const nav::CellCost verdict = costmap.worst(cy * cells_per_side + cx);
-      if (*truth_here == Hazard::kSafe) {
+      if (truth_here->hazard == Hazard::kSafe) {
         if (verdict.cost == nav::kCostUnknown) continue;
         ++score.safe_seen;
         if (verdict.cost == nav::kCostLethal) {
@@ -49,7 +86,7 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
         }
         continue;
       }
-      HazardTally& tally = score.by_hazard[static_cast<std::size_t>(*truth_here)];
+      HazardTally& tally = score.by_hazard[static_cast<std::size_t>(truth_here->hazard)];
       ++tally.cells;
       if (verdict.cost == nav::kCostLethal) ++tally.lethal;
       if (verdict.cost == nav::kCostUnknown) ++tally.unknown;

@@ -1,0 +1,88 @@
+// Scoring a costmap against the ground truth, cell by cell, on a hand-made case: a band of
+// obstacle across a small hazard map, and a costmap whose every verdict is chosen, so each
+// tally has a value worked out by hand. The boundary cells of the band are not scored.
+#include "tools/eval/traversability_score.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using talus::nav::CellCost;
+using talus::nav::kHeadings;
+using talus::platform::sim::Hazard;
+
+constexpr std::size_t kSide = 20;  // 2 m at 0.1 m, both grids
+constexpr double kResolution = 0.1;
+
+// Truth: obstacle in columns 13-16 (x in [0.3, 0.7) m), traversable elsewhere.
+talus::platform::sim::HazardMap band_map() {
+  talus::platform::sim::HazardMap map;
+  map.origin_x_m = -1.0;
+  map.origin_y_m = -1.0;
+  map.resolution_m = kResolution;
+  map.cells_x = map.cells_y = kSide;
+  map.cells.assign(kSide * kSide, Hazard::kSafe);
+  for (std::size_t iy = 0; iy < kSide; ++iy) {
+    for (std::size_t ix = 13; ix <= 16; ++ix) map.cells[iy * kSide + ix] = Hazard::kObstacle;
+  }
+  return map;
+}
+
+void set(talus::nav::Costmap& costmap, std::size_t cx, std::size_t cy, CellCost cost) {
+  for (std::size_t h = 0; h < kHeadings; ++h) costmap.cells[(cy * kSide + cx) * kHeadings + h] = cost;
+}
+
+TEST(TraversabilityScore, TalliesEachVerdictAgainstTheTruthOffItsBoundaries) {
+  const auto map = band_map();
+  const talus::eval::ScoredTruth truth(map);
+  talus::nav::Costmap costmap;
+  costmap.cells.assign(kSide * kSide * kHeadings, CellCost{10, talus::nav::kReasonNone});
+  for (std::size_t cy = 0; cy < kSide; ++cy) {
+    // Lethal one column early (12, a boundary cell: not held against it) through 16.
+    for (std::size_t cx = 12; cx <= 16; ++cx) set(costmap, cx, cy, {talus::nav::kCostLethal, talus::nav::kReasonStep});
+  }
+  set(costmap, 14, 3, CellCost{20, talus::nav::kReasonNone});  // a miss inside the band
+  set(costmap, 2, 2, {talus::nav::kCostLethal, talus::nav::kReasonRoughness});  // a false positive
+  for (std::size_t cy = 15; cy < kSide; ++cy) {
+    for (std::size_t cx = 0; cx < kSide; ++cx) set(costmap, cx, cy, {});  // unseen
+  }
+
+  talus::eval::TraversabilityScore score;
+  talus::eval::score_costmap(costmap, kSide, kResolution, {}, truth, 10.0, score);
+
+  EXPECT_EQ(score.costmaps, 1u);
+  EXPECT_EQ(score.boundary_cells, 4u * kSide);  // columns 12, 13, 16, 17
+  const talus::eval::HazardTally& obstacle = score.by_hazard[static_cast<std::size_t>(Hazard::kObstacle)];
+  EXPECT_EQ(obstacle.cells, 2u * kSide);  // columns 14 and 15
+  EXPECT_EQ(obstacle.unknown, 2u * 5);
+  EXPECT_EQ(obstacle.lethal, 29u);
+  EXPECT_EQ(obstacle.missed(), 1u);
+  EXPECT_DOUBLE_EQ(obstacle.recall(), 29.0 / 30.0);
+  EXPECT_DOUBLE_EQ(obstacle.unknown_share(), 10.0 / 40.0);
+  EXPECT_EQ(score.hazards().lethal, 29u);
+  EXPECT_EQ(score.safe_seen, 14u * 15);  // columns 0-11 and 18-19, rows 0-14
+  EXPECT_EQ(score.safe_lethal, 1u);
+  EXPECT_EQ(score.safe_lethal_by_reason[3], 1u);  // roughness
+  EXPECT_EQ(score.safe_lethal_by_reason[1], 0u);
+  EXPECT_DOUBLE_EQ(score.false_positive_rate(), 1.0 / 210.0);
+}
+
+TEST(TraversabilityScore, PlacesCellsByTheTruePose) {
+  // The robot turned a half turn about the map's centre: the costmap's column 5 (x = -0.45
+  // m in the robot frame) lands on the map's column 14, inside the band.
+  const auto map = band_map();
+  const talus::eval::ScoredTruth truth(map);
+  talus::nav::Costmap costmap;
+  costmap.cells.assign(kSide * kSide * kHeadings, CellCost{10, talus::nav::kReasonNone});
+  for (std::size_t cy = 0; cy < kSide; ++cy) set(costmap, 5, cy, {talus::nav::kCostLethal, talus::nav::kReasonStep});
+  talus::platform::sim::TruePose pose;
+  pose.yaw_rad = 3.141592653589793;
+  talus::eval::TraversabilityScore score;
+  talus::eval::score_costmap(costmap, kSide, kResolution, pose, truth, 10.0, score);
+  const talus::eval::HazardTally& obstacle = score.by_hazard[static_cast<std::size_t>(Hazard::kObstacle)];
+  EXPECT_EQ(obstacle.lethal, kSide);      // column 14 found
+  EXPECT_EQ(obstacle.missed(), kSide);    // column 15 (the costmap's 4) called traversable
+  EXPECT_EQ(score.safe_lethal, 0u);
+}
+
+}  // namespace
