@@ -46,6 +46,28 @@ std::array<std::array<double, 2>, RobotSim::kContacts> RobotSim::contacts_body()
   return {{{x, y}, {x, -y}, {0.0, y}, {0.0, -y}, {-x, y}, {-x, -y}}};
 }
 
+std::array<double, 3> RobotSim::contact_ground(double x_m, double y_m, double c, double s,
+                                               const std::array<double, 2>& body) const {
+  const auto at = [&](double u) {
+    const double dx = c * u - s * body[1], dy = s * u + c * body[1];
+    return std::array<double, 3>{dx, dy, static_cast<double>(world_.ground_z(x_m + dx, y_m + dy))};
+  };
+  if (robot_.kind != PlatformKind::kTracked) return at(body[0]);
+  // The third of the track around the contact: [x/3, x] at the front, [-x/3, x/3] in the
+  // middle, [-x, -x/3] at the rear (x the track's half length).
+  const double half = 0.5 * robot_.length_m, third = half / 3.0;
+  const double from = body[0] > 0 ? third : body[0] < 0 ? -half : -third;
+  const double to = body[0] > 0 ? half : body[0] < 0 ? -third : third;
+  // Sampled at the world's resolution, both ends included.
+  const auto samples = static_cast<int>(std::ceil((to - from) / world_.info().resolution_m));
+  std::array<double, 3> highest = at(from);
+  for (int i = 1; i <= samples; ++i) {
+    const auto here = at(from + (to - from) * i / samples);
+    if (here[2] > highest[2]) highest = here;
+  }
+  return highest;
+}
+
 RobotSim::Settled RobotSim::settle(double x_m, double y_m, double yaw_rad,
                                    std::array<bool, kContacts> supported) const {
   const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
@@ -57,9 +79,8 @@ RobotSim::Settled RobotSim::settle(double x_m, double y_m, double yaw_rad,
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     if (!supported[i]) continue;  // a wheel over an edge carries nothing
     n += 1;
-    const double dx = c * contacts[i][0] - s * contacts[i][1], dy = s * contacts[i][0] + c * contacts[i][1];
-    const double z = world_.ground_z(x_m + dx, y_m + dy);
-    at[i] = {dx, dy, z};
+    at[i] = contact_ground(x_m, y_m, c, s, contacts[i]);
+    const auto [dx, dy, z] = at[i];
     sx += dx, sy += dy, sz += z, sxx += dx * dx, syy += dy * dy, sxy += dx * dy, sxz += dx * z, syz += dy * z;
   }
   if (n == 0) n = 1;
@@ -167,8 +188,8 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
   std::array<bool, kContacts> supported_contacts{};
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const auto& p = contacts[i];
-    const double before = world_.ground_z(pose_.x_m + c0 * p[0] - s0 * p[1], pose_.y_m + s0 * p[0] + c0 * p[1]);
-    const double after = world_.ground_z(pose_.x_m + dx + c1 * p[0] - s1 * p[1], pose_.y_m + dy + s1 * p[0] + c1 * p[1]);
+    const double before = contact_ground(pose_.x_m, pose_.y_m, c0, s0, p)[2];
+    const double after = contact_ground(pose_.x_m + dx, pose_.y_m + dy, c1, s1, p)[2];
     if (after - before > robot_.max_step_m + kStepMarginM) {
       char text[96];
       std::snprintf(text, sizeof text, "a %.2f m rise against a %.2f m step limit", after - before, robot_.max_step_m);

@@ -68,6 +68,12 @@ class RobotSim {
   };
   // Contact points in the body frame: wheel/track/foot positions.
   std::array<std::array<double, 2>, kContacts> contacts_body() const;
+  // Where contact `body` (of contacts_body()) meets the ground with the robot at (x, y)
+  // heading (cos, sin): world offset and height. A wheel or foot meets it at its point;
+  // a track is rigid and rests on the highest ground along its third of the track, so
+  // it bridges steps and rides on stair nosings.
+  std::array<double, 3> contact_ground(double x_m, double y_m, double c, double s,
+                                       const std::array<double, 2>& body) const;
   // The plane through the contacts that touch ground (`supported`; all by default).
   Settled settle(double x_m, double y_m, double yaw_rad, std::array<bool, kContacts> supported = all_supported()) const;
   static constexpr std::array<bool, kContacts> all_supported() { return {true, true, true, true, true, true}; }

@@ -89,6 +89,33 @@ TEST(RobotSim, TheTrackedRobotClimbsWhatStopsTheHusky) {
   EXPECT_NEAR(telemax.pose().pitch_rad, 0.0, 1e-9);
 }
 
+TEST(RobotSim, ATrackRidesTheStairNosingsUpAFlight) {
+  // Eight 0.17 m steps of 0.28 m from x = 3 to a landing 1.36 m up (the mine's flight). A
+  // rigid track rests on the highest ground along it, so mid-flight it lies on the
+  // nosings, at the flight's pitch; the Husky meets the first riser as a wall.
+  const auto stairs = [](double x, double) {
+    if (x < 3.0) return 0.0f;
+    return static_cast<float>(0.17 * std::min(8.0, std::floor((x - 3.0) / 0.28) + 1.0));
+  };
+  AnalyticWorld world(stairs);
+  RobotSim husky_robot(world, husky(), {0, 0, 0});
+  drive(husky_robot, 0.3, 20.0);
+  ASSERT_EQ(husky_robot.failures().size(), 1u);
+  EXPECT_EQ(husky_robot.failures()[0].kind, FailureKind::kCollision);
+  RobotSim telemax(world, talus::platform::load_robot_config("telemax"), {0, 0, 0});
+  for (int i = 0; i < 3000 && telemax.pose().x_m < 4.12; ++i) telemax.step(0.01, BodyCommand{0.3, 0, 0});
+  ASSERT_FALSE(telemax.disabled()) << telemax.failures()[0].detail.data();
+  // Centre over the flight's middle, each third of the track on its highest tread:
+  // 1.02 m at 0.32 m ahead, 0.85 m under the centre, 0.68 m at 0.275 m behind; the line
+  // through them climbs at 0.570, within 2° of the flight's 0.17 / 0.28.
+  EXPECT_NEAR(telemax.pose().pitch_rad, -std::atan(0.5695), 1e-3);
+  drive(telemax, 0.3, 30.0);
+  EXPECT_FALSE(telemax.disabled());
+  EXPECT_GT(telemax.pose().x_m, 8.0);
+  EXPECT_NEAR(telemax.pose().z_m, 1.36, 1e-5);
+  EXPECT_NEAR(telemax.pose().pitch_rad, 0.0, 1e-9);
+}
+
 TEST(RobotSim, DeepMudSinksASlowRobotUntilItIsStuck) {
   AnalyticWorld world([](double, double) { return 0.0f; }, {0.6, 0.05, 0.0}, 2.0);
   RobotSim robot(world, husky(), {0, 0, 0});
