@@ -172,6 +172,16 @@ void Settler::settle_all(std::span<CellCost> out) const noexcept {
     return CellRect{std::max<std::int64_t>(0, r.x0 + cx - mid), std::max<std::int64_t>(0, r.y0 + cy - mid),
                     std::min(last, r.x1 + cx - mid), std::min(last, r.y1 + cy - mid)};
   };
+  // A square holding every footprint of a cell with its surround, in either grid (two
+  // cells spare for their rounding). With no point in it the cell is unknown at every
+  // heading, exactly as settling would find: most of a sparse scan's grid is such cells.
+  const auto reach = static_cast<std::int64_t>(
+      std::ceil((std::hypot(0.5 * config_.length_m, 0.5 * config_.width_m) + config_.surround_m) / config_.resolution_m)) + 2;
+  const auto empty = [&](std::int64_t cx, std::int64_t cy) {
+    const CellRect square{std::max<std::int64_t>(0, cx - reach), std::max<std::int64_t>(0, cy - reach),
+                          std::min(last, cx + reach), std::min(last, cy + reach)};
+    return aligned.ground_count.sum(square) == 0 && aligned.body.sum(square) == 0 && aligned.below.sum(square) == 0;
+  };
   for (std::size_t cy = 0; cy < side; ++cy) {
     for (std::size_t cx = 0; cx < side; ++cx) {
       CellCost* cell = &out[(cy * side + cx) * kHeadings];
@@ -181,6 +191,10 @@ void Settler::settle_all(std::span<CellCost> out) const noexcept {
         continue;
       }
       const auto icx = static_cast<std::int64_t>(cx), icy = static_cast<std::int64_t>(cy);
+      if (empty(icx, icy)) {
+        std::fill_n(cell, kHeadings, CellCost{kCostUnknown, kReasonUnknown});
+        continue;
+      }
       cell[0] = cell[4] = settle_cells(aligned, shifted(along, icx, icy), x, y).cost;
       cell[2] = cell[6] = settle_cells(aligned, shifted(across, icx, icy), x, y).cost;
       const Tables& turned = grids_[1];

@@ -1,5 +1,6 @@
 // Settling on analytic terrain: a plane at a known slope gives that slope at every
-// heading; a box under the belly is found at the cells whose footprint covers it; a hole
+// heading; the whole grid at once agrees with each pose settled alone; a box under the
+// belly is found at the cells whose footprint covers it; a hole
 // wider than the footprint reads negative (lethal when its floor is seen, unknown when
 // occluded) and unseen ground unknown; a stair flight
 // passes in stair mode for the tracked robot and fails in average mode; the moments'
@@ -148,6 +149,41 @@ TEST(Settling, ABoxUnderTheBellyIsFoundAtTheCellsWhoseFootprintCoversIt) {
   }
   low.build();
   EXPECT_EQ(low.settle(3.0, 0.0, 0).cost, (CellCost{0, kReasonNone}));
+}
+
+TEST(Settling, TheWholeGridAgreesWithEachPoseSettledAlone) {
+  // A sparse scene, as a lidar leaves most of the grid: a 3 m patch of ground around
+  // (4, 2) with a rock in it, points below ground in a pit at (-5, -5), and nothing else.
+  // settle_all() skips the cells with no point within reach; every cell must read as the
+  // same pose settled alone would, at every heading. (A footprint of 0.97 x 0.63 m: its
+  // edges never fall on a cell's centre, where the two could round a tie apart.)
+  SettlingConfig config = husky();
+  config.length_m = 0.97;
+  config.width_m = 0.63;
+  Settler settler(config);
+  for (double x = 2.525; x < 5.5; x += 0.05) {
+    for (double y = 0.525; y < 3.5; y += 0.05) settler.add_ground(x, y, 0.01 * x);
+  }
+  for (double x = 3.9; x < 4.1; x += 0.05) settler.add_obstacle(x, 2.0, 0.3);
+  for (double x = -5.2; x < -4.8; x += 0.05) settler.add_obstacle(x, -5.0, -0.8);
+  settler.build();
+  std::vector<CellCost> all(200 * 200 * kHeadings);
+  settler.settle_all(all);
+  std::size_t known = 0, compared = 0;
+  for (std::size_t cy = 0; cy < 200; ++cy) {
+    for (std::size_t cx = 0; cx < 200; ++cx) {
+      const double x = -9.95 + 0.1 * static_cast<double>(cx), y = -9.95 + 0.1 * static_cast<double>(cy);
+      if (x * x + y * y > 100) continue;
+      for (std::size_t h = 0; h < kHeadings; ++h) {
+        const CellCost alone = settler.settle(x, y, h).cost;
+        ASSERT_EQ(all[(cy * 200 + cx) * kHeadings + h], alone) << x << " " << y << " heading " << h;
+        known += alone.cost != kCostUnknown || alone.reasons != kReasonUnknown;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200'000u);
+  EXPECT_GT(known, 3'000u);  // the patch, the rock and the pit, at every heading
 }
 
 TEST(Settling, AHoleWiderThanTheFootprintReadsNegativeUnseenGroundUnknown) {
