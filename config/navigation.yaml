@@ -8,7 +8,8 @@ short_range:                 # the instantaneous layer: the latest scan, in the 
   ring: 10                   # instantaneous costmaps kept (a second of scans at 10 Hz)
   max_roughness_m: 0.04      # RMS about the settled plane beyond which ground is lethal
   max_body_points: 2         # points tolerated inside the settled body (noise, dust)
-  min_support_points: 3      # ground points under each quarter of the footprint
+  min_support_points: 3      # ground points under each part of the footprint:
+  support_parts: 2           # its length cut into this many, its width halved
   surround_m: 0.5            # ground seen this close around an empty footprint: a hole
 
 mid_range:                   # the last scans registered with odometry, settled coarsely
@@ -19,6 +20,7 @@ mid_range:                   # the last scans registered with odometry, settled 
   max_roughness_m: 0.1
   max_body_points: 4
   min_support_points: 6
+  support_parts: 2
   surround_m: 0.9
 
 long_range:                  # occupancy belief (log-odds, OctoMap's probabilities), walls only

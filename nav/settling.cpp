@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <numbers>
 
 namespace talus::nav {
@@ -113,12 +114,21 @@ SettledPose Settler::settle_cells(const Tables& t, const CellRect& footprint, do
     pose.cost = judge(pose);
     return pose;
   }
-  // Quarters: the footprint's cells halved each way.
-  const std::int64_t mx = (footprint.x0 + footprint.x1) / 2, my = (footprint.y0 + footprint.y1) / 2;
-  pose.weakest_support = std::min({t.ground_count.sum({footprint.x0, footprint.y0, mx, my}),
-                                   t.ground_count.sum({mx + 1, footprint.y0, footprint.x1, my}),
-                                   t.ground_count.sum({footprint.x0, my + 1, mx, footprint.y1}),
-                                   t.ground_count.sum({mx + 1, my + 1, footprint.x1, footprint.y1})});
+  // The parts: the footprint's length cut into support_parts, its width halved.
+  const bool long_x = footprint.x1 - footprint.x0 >= footprint.y1 - footprint.y0;
+  const std::int64_t l0 = long_x ? footprint.x0 : footprint.y0, l1 = long_x ? footprint.x1 : footprint.y1;
+  const std::int64_t w0 = long_x ? footprint.y0 : footprint.x0, w1 = long_x ? footprint.y1 : footprint.x1;
+  const std::int64_t w_mid = (w0 + w1) / 2, length = l1 - l0 + 1;
+  const auto parts = static_cast<std::int64_t>(config_.support_parts);
+  pose.weakest_support = std::numeric_limits<std::uint32_t>::max();
+  for (std::int64_t k = 0, from = l0; k < parts; ++k) {
+    const std::int64_t to = l0 + (length * (k + 1) - 1) / parts;
+    for (const auto& [a, b] : {std::pair{w0, w_mid}, std::pair{w_mid + 1, w1}}) {
+      const CellRect part = long_x ? CellRect{from, a, to, b} : CellRect{a, from, b, to};
+      pose.weakest_support = std::min(pose.weakest_support, t.ground_count.sum(part));
+    }
+    from = to + 1;
+  }
   pose.plane = fit_plane(t.ground.sum(footprint), gx, gy);
   pose.tilt_rad = pose.plane.tilt_rad();
   if (config_.stair_mode) {

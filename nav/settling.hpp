@@ -6,7 +6,8 @@
 //   step:      points inside the settled body, above the clearance and below its top;
 //   negative:  points more than a step below the ground under the footprint (the floor of
 //              a hole, the foot of a drop) — lethal; or too few ground points under a
-//              quarter of the footprint, or none under it with ground seen in the ring
+//              part of the footprint (its length in support_parts, its width halved — a
+//              footprint overhanging a rim), or none under it with ground seen in the ring
 //              around it (an occluded hole, a shadow) — unknown with the negative reason:
 //              a single scan of a sparse lidar leaves gaps between its rings that only
 //              the ring of scans (or the mid-range layer) can tell from holes;
@@ -45,7 +46,8 @@ struct SettlingConfig {
   double max_roughness_m = 0.04;         // RMS about the plane beyond which it is lethal
   double max_step_m = 0.10;              // stair mode's roughness limit is half this
   std::uint32_t max_body_points = 2;     // tolerated inside the body (noise, dust)
-  std::uint32_t min_support_points = 3;  // ground points under each quarter of the footprint
+  std::uint32_t min_support_points = 3;  // ground points under each part of the footprint:
+  std::uint32_t support_parts = 2;       // its length cut into this many, its width halved
   double surround_m = 0.5;               // the ring around a footprint that tells a hole from unseen
   bool stair_mode = false;
   std::size_t cells_per_side = 200;      // the grid, centred on the robot
@@ -59,7 +61,7 @@ struct SettledPose {
   double tilt_rad = 0;
   std::uint32_t ground_points = 0, body_points = 0;
   std::uint32_t below_points = 0;     // points more than max_step_m below the ground
-  std::uint32_t weakest_support = 0;  // ground points under the least supported quarter
+  std::uint32_t weakest_support = 0;  // ground points under the least supported part
   std::uint32_t surround_points = 0;  // ground points in the ring around the footprint
   CellCost cost;
 };

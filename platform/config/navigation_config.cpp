@@ -46,6 +46,7 @@ void read_tolerances(const ConfigReader& r, const YAML::Node& node, const std::s
   settling.max_roughness_m = r.required_in_range<double>(node, "max_roughness_m", section, 0.001, 1.0);
   settling.max_body_points = r.required_in_range<std::uint32_t>(node, "max_body_points", section, 0, 10000);
   settling.min_support_points = r.required_in_range<std::uint32_t>(node, "min_support_points", section, 1, 10000);
+  settling.support_parts = r.required_in_range<std::uint32_t>(node, "support_parts", section, 1, 16);
   settling.surround_m = r.required_in_range<double>(node, "surround_m", section, 0.0, 10.0);
 }
 
@@ -59,7 +60,7 @@ nav::ShortRangeConfig parse_short_range_config(const std::string& text, const st
   c.settling = robot_settling(robot);
   const YAML::Node s = r.map(r.root(), "short_range", "");
   r.allow_only(s, "short_range", {"resolution_m", "radius_m", "ring", "max_roughness_m", "max_body_points",
-                                  "min_support_points", "surround_m"});
+                                  "min_support_points", "support_parts", "surround_m"});
   read_grid(r, s, "short_range", 1.0, 50.0, c.settling);
   c.ring = r.required_in_range<std::uint32_t>(s, "ring", "short_range", 1, 100);
   read_tolerances(r, s, "short_range", c.settling);
@@ -92,7 +93,7 @@ nav::MidRangeConfig parse_mid_range_config(const std::string& text, const std::s
   c.settling = robot_settling(robot);
   const YAML::Node m = r.map(r.root(), "mid_range", "");
   r.allow_only(m, "mid_range", {"resolution_m", "radius_m", "scans", "noise_floor_m", "max_roughness_m",
-                                "max_body_points", "min_support_points", "surround_m"});
+                                "max_body_points", "min_support_points", "support_parts", "surround_m"});
   read_grid(r, m, "mid_range", 2.0, 200.0, c.settling);
   c.scans = r.required_in_range<std::uint32_t>(m, "scans", "mid_range", 1, 100);
   const double noise_floor_m = r.required_in_range<double>(m, "noise_floor_m", "mid_range", 0.0, 2.0);

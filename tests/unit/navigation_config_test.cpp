@@ -23,6 +23,8 @@ TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
   const nav::ShortRangeConfig short_range = parse_short_range_config(text, kFile, robot);
   EXPECT_EQ(short_range.settling.cells_per_side, 200u);
   EXPECT_DOUBLE_EQ(short_range.settling.clearance_m, robot.ground_clearance_m);
+  EXPECT_EQ(short_range.settling.support_parts, 2u);  // quarters
+  EXPECT_DOUBLE_EQ(short_range.segmentation.max_slope, 0.30);
 
   const nav::MidRangeConfig mid = parse_mid_range_config(text, kFile, robot);
   EXPECT_EQ(mid.settling.cells_per_side, 334u);
@@ -31,6 +33,7 @@ TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
   EXPECT_DOUBLE_EQ(mid.settling.clearance_m + mid.settling.body_height_m,
                    std::max(robot.ground_clearance_m + robot.height_m, 0.3 + 0.3));
   EXPECT_DOUBLE_EQ(mid.settling.max_step_m, 0.3);
+  EXPECT_EQ(mid.settling.support_parts, 2u);
 
   const nav::LongRangeConfig far = parse_long_range_config(text, kFile);
   EXPECT_EQ(far.cells_per_side, 256u);

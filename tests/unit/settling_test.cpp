@@ -212,6 +212,27 @@ TEST(Settling, AHoleWiderThanTheFootprintReadsNegativeUnseenGroundUnknown) {
   EXPECT_EQ(settler.settle(9.0, 0.0, 0).cost, (CellCost{kCostUnknown, kReasonUnknown}));
 }
 
+TEST(Settling, FinerSupportPartsCatchAFootprintOverhangingARimByLessThanAQuarter) {
+  // An occluded drop beyond x = 5 (no returns). The footprint centred at 4.7 overhangs it
+  // by 0.2 of its 1 m: every quarter still holds ground, so quarters call it traversable;
+  // cut in four along its length, its front part is bare and it is unknown, perhaps a hole.
+  const auto drop = [](double x, double) { return x > 5.0 ? NAN : 0.0; };
+  SettlingConfig config = husky();
+  Settler quarters(config);
+  lay_ground(quarters, drop);
+  quarters.build();
+  config.support_parts = 4;
+  Settler fourths(config);
+  lay_ground(fourths, drop);
+  fourths.build();
+  EXPECT_EQ(quarters.settle(4.7, 0.0, 0).cost, (CellCost{0, kReasonNone}));
+  EXPECT_EQ(fourths.settle(4.7, 0.0, 0).cost, (CellCost{kCostUnknown, kReasonNegative}));
+  // Wholly on the ground both agree; turned across the rim (0.6 m wide, 0.1 m over), a
+  // footprint's length runs along the rim and the width's halves decide alike.
+  EXPECT_EQ(fourths.settle(4.4, 0.0, 0).cost, (CellCost{0, kReasonNone}));
+  EXPECT_EQ(quarters.settle(4.8, 0.0, 2).cost, fourths.settle(4.8, 0.0, 2).cost);
+}
+
 // A flight of 0.17 m rises and 0.28 m treads (31°) from x = 1 to x = 6.
 double stairs(double x, double) {
   if (x < 1) return 0.0;
