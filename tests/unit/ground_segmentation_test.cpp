@@ -59,6 +59,15 @@ GroundSegmentationConfig config_at(double height_m) {
   return config;
 }
 
+// Points of one region of a scene, and how many of them were labelled ground.
+struct GroundTally {
+  std::size_t points = 0, ground = 0;
+  void add(GroundLabel label) {
+    ++points;
+    ground += label == GroundLabel::kGround;
+  }
+};
+
 TEST(GroundSegmentation, FlatGroundIsGroundAndABoxOnItIsNot) {
   // A 0.6 m box 6-8 m ahead, 2 m wide.
   const auto terrain = [](double x, double y) { return x > 6 && x < 8 && std::abs(y) < 1 ? 0.6 : 0.0; };
@@ -89,24 +98,21 @@ TEST(GroundSegmentation, AGentleSlopeIsGroundASteepWallIsNot) {
   const auto points = ring_scan(1.2, terrain);
   GroundSegmentation segmentation(config_at(1.2));
   const auto labels = label_all(segmentation, points);
-  std::size_t slope_ground = 0, slope_points = 0, wall_ground = 0, wall_points = 0;
+  GroundTally slope, wall;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (points[i].x_m > 1 && points[i].x_m < 25 && std::abs(points[i].y_m) < 5) {
-      ++slope_points;
-      slope_ground += labels[i] == GroundLabel::kGround;
+      slope.add(labels[i]);
     }
     // Face on. Seen edge-on, far out along a segment, the prototypes of a wall's foot climb
     // a few centimetres a bin and read as a slope: a limit of fitting lines per segment.
     if (points[i].x_m < -20.0f && std::abs(points[i].y_m) < 10 && points[i].z_m > -1.2f + 0.3f) {
-      ++wall_points;
-      wall_ground += labels[i] == GroundLabel::kGround;
-
+      wall.add(labels[i]);
     }
   }
-  ASSERT_GT(slope_points, 1000u);
-  ASSERT_GT(wall_points, 100u);
-  EXPECT_EQ(slope_ground, slope_points);
-  EXPECT_EQ(wall_ground, 0u);
+  ASSERT_GT(slope.points, 1000u);
+  ASSERT_GT(wall.points, 100u);
+  EXPECT_EQ(slope.ground, slope.points);
+  EXPECT_EQ(wall.ground, 0u);
 }
 
 TEST(GroundSegmentation, ARampSteeperThanTheLimitIsObstacle) {
@@ -115,16 +121,15 @@ TEST(GroundSegmentation, ARampSteeperThanTheLimitIsObstacle) {
   const auto points = ring_scan(1.0, terrain);
   GroundSegmentation segmentation(config_at(1.0));
   const auto labels = label_all(segmentation, points);
-  std::size_t ramp_points = 0, ramp_ground = 0;
+  GroundTally ramp;
   for (std::size_t i = 0; i < points.size(); ++i) {
     // On the ramp's upper part, well clear of its foot, and face on (see above).
     if (points[i].z_m > -1.0f + 0.4f && points[i].x_m < 10 && std::abs(points[i].y_m) < 1.5f) {
-      ++ramp_points;
-      ramp_ground += labels[i] == GroundLabel::kGround;
+      ramp.add(labels[i]);
     }
   }
-  ASSERT_GT(ramp_points, 100u);
-  EXPECT_EQ(ramp_ground, 0u);
+  ASSERT_GT(ramp.points, 100u);
+  EXPECT_EQ(ramp.ground, 0u);
 }
 
 TEST(GroundSegmentation, TheFloorBeyondTheFootOfARampTheRobotStandsOnIsGround) {
@@ -141,22 +146,20 @@ TEST(GroundSegmentation, TheFloorBeyondTheFootOfARampTheRobotStandsOnIsGround) {
   config.max_slope = 0.30;  // navigation.yaml's: ramps the platforms climb
   GroundSegmentation segmentation(config);
   const auto labels = label_all(segmentation, points);
-  std::size_t floor_points = 0, floor_ground = 0, box_points = 0, box_ground = 0;
+  GroundTally floor, box;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Point& p = points[i];
     if (p.x_m > -7.0f || p.x_m < -12.0f || std::abs(p.y_m) > 1.5f) continue;
     if (p.z_m + 0.55f > -4.6f * static_cast<float>(rise) + 0.15f) {
-      ++box_points;
-      box_ground += labels[i] == GroundLabel::kGround;
+      box.add(labels[i]);
     } else if (p.x_m > -7.4f || p.x_m < -8.6f || std::abs(p.y_m) > 0.6f) {
-      ++floor_points;
-      floor_ground += labels[i] == GroundLabel::kGround;
+      floor.add(labels[i]);
     }
   }
-  ASSERT_GT(floor_points, 200u);
-  ASSERT_GT(box_points, 20u);
-  EXPECT_EQ(floor_ground, floor_points);
-  EXPECT_EQ(box_ground, 0u);
+  ASSERT_GT(floor.points, 200u);
+  ASSERT_GT(box.points, 20u);
+  EXPECT_EQ(floor.ground, floor.points);
+  EXPECT_EQ(box.ground, 0u);
 }
 
 TEST(GroundSegmentation, PointsOutOfRangeOrNotFiniteAreUnknown) {
