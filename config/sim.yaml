@@ -22,7 +22,9 @@ imu:
 
 lio:                        # an external lidar-inertial estimator
   rate_hz: 10
-  noise_m: 0.02
+  noise_m: 0.02            # standard deviation of its error, which wanders (Gauss-Markov)
+  noise_time_s: 2.0        # ... with this correlation time: a real estimator drifts, it does
+                           # not jitter from pose to pose (0: white noise)
   dust_noise_m: 0.5        # in dust zones
   dust_dropout: 0.5        # probability a pose is not delivered in dust
   dropout: 0.0             # probability a pose is not delivered anywhere

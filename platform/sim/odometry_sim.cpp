@@ -80,6 +80,13 @@ bool OdometrySim::lio(std::int64_t time_ns, const RobotSim& robot, const World& 
       next_jump_ns_ += static_cast<std::int64_t>(noise_.lio_jump_every_s * 1e9);
     }
   }
+  // The error wanders as a first-order Gauss-Markov process, advanced every period whether
+  // or not the pose is delivered: consecutive poses err alike, as a real estimator's do,
+  // so a scan de-skewed through them stays whole.
+  const double keep =
+      noise_.lio_noise_time_s > 0 ? std::exp(-1.0 / (noise_.lio_rate_hz * noise_.lio_noise_time_s)) : 0.0;
+  const double fresh = std::sqrt(1.0 - keep * keep);
+  for (double& e : lio_error_) e = keep * e + fresh * random_.normal();
   const bool dusty = world.surface(p.x_m, p.y_m).dust_density > 0;
   if (dusty && random_.unit() < noise_.lio_dust_dropout) return false;
   if (noise_.lio_dropout > 0 && random_.unit() < noise_.lio_dropout) return false;
@@ -88,12 +95,12 @@ bool OdometrySim::lio(std::int64_t time_ns, const RobotSim& robot, const World& 
   d.source = drivers::OdometrySource::kLio;
   d.degraded = dusty;
   d.stamp_ns = static_cast<std::uint64_t>(time_ns);
-  d.x_m = p.x_m + lio_offset_x_m_ + sigma * random_.normal();
-  d.y_m = p.y_m + lio_offset_y_m_ + sigma * random_.normal();
-  d.z_m = p.z_m + sigma * random_.normal();
+  d.x_m = p.x_m + lio_offset_x_m_ + sigma * lio_error_[0];
+  d.y_m = p.y_m + lio_offset_y_m_ + sigma * lio_error_[1];
+  d.z_m = p.z_m + sigma * lio_error_[2];
   d.roll_rad = p.roll_rad;
   d.pitch_rad = p.pitch_rad;
-  d.yaw_rad = p.yaw_rad + 0.1 * sigma * random_.normal();
+  d.yaw_rad = p.yaw_rad + 0.1 * sigma * lio_error_[3];
   d.vx_mps = robot.speed_mps();
   d.vy_mps = robot.lateral_mps();
   d.wz_radps = robot.yaw_rate_radps();

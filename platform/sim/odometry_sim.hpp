@@ -1,7 +1,8 @@
 #pragma once
 // The odometry sources a robot carries, simulated from the true motion: wheel odometry
 // (integrates what the wheels turned, so it drifts and is blind to slip in mud), an IMU,
-// and an external lidar-inertial estimator whose poses degrade and drop out in dust.
+// and an external lidar-inertial estimator whose error wanders smoothly (a Gauss-Markov
+// process), grows and drops poses in dust, and jumps at relocalisations.
 // Each emits drivers::OdometryDatagram bytes at its own rate.
 #include <array>
 #include <cstdint>
@@ -54,6 +55,8 @@ class OdometrySim {
   std::uint32_t wheel_seq_ = 0, imu_seq_ = 0, lio_seq_ = 0;
   // The LIO's accumulated relocalisation jumps (its frame drifts away from the world's).
   double lio_offset_x_m_ = 0, lio_offset_y_m_ = 0;
+  // Its error in x, y, z and yaw, in units of the configured standard deviation.
+  std::array<double, 4> lio_error_{};
   std::int64_t next_jump_ns_ = 0;
 };
 

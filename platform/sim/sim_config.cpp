@@ -39,9 +39,11 @@ SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   c.odometry.attitude_noise_rad = r.required_in_range<double>(imu, "attitude_noise_deg", "imu", 0, 10) * kDeg;
 
   const YAML::Node lio = r.map(root, "lio", "");
-  r.allow_only(lio, "lio", {"rate_hz", "noise_m", "dust_noise_m", "dust_dropout", "dropout", "jump_every_s", "jump_m"});
+  r.allow_only(lio, "lio", {"rate_hz", "noise_m", "noise_time_s", "dust_noise_m", "dust_dropout", "dropout",
+                            "jump_every_s", "jump_m"});
   c.odometry.lio_rate_hz = r.required_in_range<double>(lio, "rate_hz", "lio", 1, 200);
   c.odometry.lio_noise_m = r.required_in_range<double>(lio, "noise_m", "lio", 0, 10);
+  c.odometry.lio_noise_time_s = r.required_in_range<double>(lio, "noise_time_s", "lio", 0, 1e6);
   c.odometry.lio_dust_noise_m = r.required_in_range<double>(lio, "dust_noise_m", "lio", 0, 10);
   c.odometry.lio_dust_dropout = r.required_in_range<double>(lio, "dust_dropout", "lio", 0, 1);
   c.odometry.lio_dropout = r.required_in_range<double>(lio, "dropout", "lio", 0, 1);

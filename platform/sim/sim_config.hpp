@@ -13,6 +13,7 @@ struct OdometryNoise {
   double imu_rate_hz = 100, gyro_noise_radps = 0.001, attitude_noise_rad = 0.003;
   double lio_rate_hz = 10, lio_noise_m = 0.02, lio_dust_noise_m = 0.5, lio_dust_dropout = 0.5;
   double lio_dropout = 0.0, lio_jump_every_s = 0.0, lio_jump_m = 0.0;
+  double lio_noise_time_s = 2.0;  // correlation time of the LIO's error (0: white)
 };
 
 struct SimConfig {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "../support/analytic_world.hpp"
@@ -56,6 +57,33 @@ TEST(OdometrySim, WheelOdometryDriftsByItsScaleErrorAndMissesSlip) {
   EXPECT_NEAR(d.wheel.back().x_m, 10.0 * 1.02, 0.05);
   ASSERT_FALSE(d.lio.empty());
   EXPECT_NEAR(d.lio.back().x_m, 5.0 + 0.5 * 5.0, 0.1);
+}
+
+TEST(OdometrySim, LioErrorWandersSmoothlyWithItsConfiguredSpread) {
+  // Driving along y = 0, the LIO's y is its error alone. Over 120 s (1,200 poses) it
+  // spreads by about the configured 2 cm, but from one pose to the next it moves only
+  // 2 cm x sqrt(2 (1 - exp(-0.1 s / 2 s))) = 6.2 mm; white noise (noise_time_s 0) would
+  // move 2.8 cm.
+  talus::testing::AnalyticWorld flat([](double, double) { return 0.0f; });
+  const auto spread = [&](double time_s) {
+    talus::platform::sim::OdometryNoise noise = quiet();
+    noise.lio_noise_m = 0.02;
+    noise.lio_noise_time_s = time_s;
+    const Drive d = drive(flat, noise, 120.0);
+    double error2 = 0, step2 = 0;
+    for (std::size_t i = 0; i < d.lio.size(); ++i) {
+      error2 += d.lio[i].y_m * d.lio[i].y_m;
+      if (i > 0) step2 += (d.lio[i].y_m - d.lio[i - 1].y_m) * (d.lio[i].y_m - d.lio[i - 1].y_m);
+    }
+    const auto n = static_cast<double>(d.lio.size());
+    return std::pair{std::sqrt(error2 / n), std::sqrt(step2 / (n - 1))};
+  };
+  const auto [wander, wander_step] = spread(2.0);
+  EXPECT_NEAR(wander, 0.02, 0.006);
+  EXPECT_NEAR(wander_step, 0.0062, 0.0008);
+  const auto [white, white_step] = spread(0.0);
+  EXPECT_NEAR(white, 0.02, 0.002);
+  EXPECT_NEAR(white_step, 0.02 * std::sqrt(2.0), 0.003);
 }
 
 TEST(OdometrySim, LioJumpsByItsRelocalisationStep) {
