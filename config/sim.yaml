@@ -2,6 +2,9 @@
 # robot are chosen on the command line; `--seed` overrides `seed` and the world's seed.
 seed: 1
 physics_hz: 200
+threads: 2                 # the simulated lidars' ray casts run on this many threads; the
+                           # executive waits for its devices under virtual time, so they
+                           # use the machine's other cores. The results do not depend on it.
 
 lidar:                     # every lidar of the robot (its YAML names their models)
   rotation_hz: 10

@@ -44,31 +44,32 @@ LidarSim::LidarSim(const drivers::LidarModel& model, LidarSimConfig config, std:
 void LidarSim::make_packet(std::int64_t first_firing_ns, const drivers::RigidTransform& world_from_sensor,
                            const World& world,
                            std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept {
+  PacketCast cast;
+  cast_packet(first_firing_ns, world_from_sensor, world, cast);
+  emit_packet(cast, out);
+}
+
+void LidarSim::cast_packet(std::int64_t first_firing_ns, const drivers::RigidTransform& world_from_sensor,
+                           const World& world, PacketCast& cast) const noexcept {
+  cast.first_firing_ns = first_firing_ns;
   const double start_cdeg = std::fmod(kFullTurnCdeg * config_.rotation_hz * static_cast<double>(first_firing_ns) * 1e-9,
                                       kFullTurnCdeg);
   const double group_ns = static_cast<double>(model_.group_period_ns());
   const drivers::Vector3 sensor = world_from_sensor.apply({0, 0, 0});
-  const double dust = world.surface(sensor.x, sensor.y).dust_density;
-  const std::size_t banks = model_.banks;
+  cast.dust_density = world.surface(sensor.x, sensor.y).dust_density;
   const std::size_t groups = model_.groups_per_packet();
   // The decoder interpolates from the integer group azimuths, each group with the step to
   // its successor and the last with its predecessor's, so cast from exactly those.
-  std::array<long, drivers::kVelodyneBlocks> group_cdeg{};
   for (std::size_t group = 0; group < groups; ++group) {
-    group_cdeg[group] =
+    cast.group_cdeg[group] =
         std::lround(std::fmod(start_cdeg + step_cdeg_per_group_ * static_cast<double>(group), kFullTurnCdeg)) % 36000;
   }
-  for (std::size_t block = 0; block < drivers::kVelodyneBlocks; ++block) {
-    std::byte* b = out.data() + block * kBlockBytes;
-    b[0] = std::byte{0xFF};
-    b[1] = static_cast<std::byte>(0xEE - 0x11 * (block % banks));  // the bank's flag
-    put16(b + 2, static_cast<std::uint16_t>(group_cdeg[block / banks]));
-  }
+  const std::size_t firings_per_group = model_.sequences_per_block * model_.lasers;
   for (std::size_t group = 0; group < groups; ++group) {
-    const auto azimuth_cdeg = static_cast<double>(group_cdeg[group]);
+    const auto azimuth_cdeg = static_cast<double>(cast.group_cdeg[group]);
     const std::size_t from = group + 1 < groups ? group : group - 1;
     const double step_cdeg =
-        std::fmod(static_cast<double>(group_cdeg[from + 1] - group_cdeg[from]) + kFullTurnCdeg, kFullTurnCdeg);
+        std::fmod(static_cast<double>(cast.group_cdeg[from + 1] - cast.group_cdeg[from]) + kFullTurnCdeg, kFullTurnCdeg);
     for (std::size_t seq = 0; seq < model_.sequences_per_block; ++seq) {
       for (std::size_t laser = 0; laser < model_.lasers; ++laser) {
         const double firing_ns = static_cast<double>(static_cast<std::int64_t>(seq) * model_.sequence_period_ns +
@@ -82,27 +83,45 @@ void LidarSim::make_packet(std::int64_t first_firing_ns, const drivers::RigidTra
         const double origin[3] = {o.x, o.y, o.z};
         const double direction[3] = {d.x, d.y, d.z};
         const RayHit hit = world.cast(origin, direction, config_.max_range_m);
-        double range = hit.hit ? hit.range_m + config_.range_noise_m * normal_[random_.next() & (kNormalTable - 1)] : 0.0;
-        std::uint8_t reflectivity = kReflectivity;
-        if (hit.hit && config_.dropout > 0 && random_.unit() < config_.dropout) range = 0.0;
-        if (dust > 0) {
-          const double reach = hit.hit ? std::min(range, config_.dust_max_range_m) : config_.dust_max_range_m;
-          if (random_.unit() < 1.0 - std::exp(-dust * reach)) {
-            range = 0.5 + random_.unit() * std::max(0.0, reach - 0.5);
-            reflectivity = kDustReflectivity;
-            ++dust_returns_;
-          }
-        }
-        const double raw = range > 0 ? std::round(range / model_.distance_unit_m) : 0.0;
-        const std::size_t slot = seq * model_.lasers + laser;  // across the group's banks
-        std::byte* point = out.data() + (group * banks + slot / drivers::kVelodynePointsPerBlock) * kBlockBytes + 4 +
-                           (slot % drivers::kVelodynePointsPerBlock) * 3;
-        put16(point, static_cast<std::uint16_t>(std::clamp(raw, 0.0, 65535.0)));
-        point[2] = static_cast<std::byte>(range > 0 ? reflectivity : 0);
+        // A group's firings fill its banks' blocks one after the other, so a firing's
+        // place in the packet is its place in this walk.
+        cast.range_m[group * firings_per_group + seq * model_.lasers + laser] = hit.hit ? hit.range_m : -1.0;
       }
     }
   }
-  const auto stamp_us = static_cast<std::uint32_t>((first_firing_ns / 1000) % 3'600'000'000LL);
+}
+
+void LidarSim::emit_packet(const PacketCast& cast, std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept {
+  const std::size_t banks = model_.banks;
+  const std::size_t groups = model_.groups_per_packet();
+  for (std::size_t block = 0; block < drivers::kVelodyneBlocks; ++block) {
+    std::byte* b = out.data() + block * kBlockBytes;
+    b[0] = std::byte{0xFF};
+    b[1] = static_cast<std::byte>(0xEE - 0x11 * (block % banks));  // the bank's flag
+    put16(b + 2, static_cast<std::uint16_t>(cast.group_cdeg[block / banks]));
+  }
+  const std::size_t firings = groups * model_.sequences_per_block * model_.lasers;
+  for (std::size_t firing = 0; firing < firings; ++firing) {
+    const double true_range_m = cast.range_m[firing];
+    const bool hit = true_range_m >= 0.0;
+    double range = hit ? true_range_m + config_.range_noise_m * normal_[random_.next() & (kNormalTable - 1)] : 0.0;
+    std::uint8_t reflectivity = kReflectivity;
+    if (hit && config_.dropout > 0 && random_.unit() < config_.dropout) range = 0.0;
+    if (cast.dust_density > 0) {
+      const double reach = hit ? std::min(range, config_.dust_max_range_m) : config_.dust_max_range_m;
+      if (random_.unit() < 1.0 - std::exp(-cast.dust_density * reach)) {
+        range = 0.5 + random_.unit() * std::max(0.0, reach - 0.5);
+        reflectivity = kDustReflectivity;
+        ++dust_returns_;
+      }
+    }
+    const double raw = range > 0 ? std::round(range / model_.distance_unit_m) : 0.0;
+    std::byte* point = out.data() + (firing / drivers::kVelodynePointsPerBlock) * kBlockBytes + 4 +
+                       (firing % drivers::kVelodynePointsPerBlock) * 3;
+    put16(point, static_cast<std::uint16_t>(std::clamp(raw, 0.0, 65535.0)));
+    point[2] = static_cast<std::byte>(range > 0 ? reflectivity : 0);
+  }
+  const auto stamp_us = static_cast<std::uint32_t>((cast.first_firing_ns / 1000) % 3'600'000'000LL);
   std::byte* tail = out.data() + drivers::kVelodyneBlocks * kBlockBytes;
   std::memcpy(tail, &stamp_us, 4);
   tail[4] = static_cast<std::byte>(drivers::ReturnMode::kStrongest);

@@ -26,6 +26,16 @@ struct LidarSimConfig {
   double dust_max_range_m = 8.0; // spurious dust returns appear within this range
 };
 
+// The geometric half of one data packet: every firing's true range from the sensor's pose.
+// Casting is pure, so a batch of packets can be cast on several threads; the noise is
+// drawn afterwards, packet by packet in order, and the bytes come out the same.
+struct PacketCast {
+  std::int64_t first_firing_ns = 0;
+  std::array<long, drivers::kVelodyneBlocks> group_cdeg{};  // each firing group's azimuth
+  double dust_density = 0;                                   // where the sensor is
+  std::array<double, drivers::kVelodyneReturnsPerPacket> range_m{};  // in packet order, < 0: no hit
+};
+
 class LidarSim {
  public:
   // `unit` numbers the robot's lidars: each draws its noise from a stream of its own.
@@ -33,10 +43,15 @@ class LidarSim {
 
   std::int64_t packet_period_ns() const noexcept { return packet_period_ns_; }
   // Fills one data packet whose first firing is at `first_firing_ns` (sensor clock from
-  // 0 at simulation start). Allocation-free.
+  // 0 at simulation start): cast_packet, then emit_packet. Allocation-free.
   // `world_from_sensor` is the sensor's pose for the whole packet (about 1 ms).
   void make_packet(std::int64_t first_firing_ns, const drivers::RigidTransform& world_from_sensor, const World& world,
                    std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept;
+  // The two halves. cast_packet may run on any thread, concurrently with other casts;
+  // emit_packet draws from this lidar's noise stream and must see its packets in order.
+  void cast_packet(std::int64_t first_firing_ns, const drivers::RigidTransform& world_from_sensor, const World& world,
+                   PacketCast& cast) const noexcept;
+  void emit_packet(const PacketCast& cast, std::span<std::byte, drivers::kVelodyneDataBytes> out) noexcept;
 
   std::uint64_t dust_returns() const noexcept { return dust_returns_; }
 

@@ -19,6 +19,7 @@ struct OdometryNoise {
 struct SimConfig {
   std::uint64_t seed = 1;
   double physics_hz = 200;
+  std::size_t threads = 1;  // the lidar's ray casts run on this many (results do not depend on it)
   LidarSimConfig lidar;
   OdometryNoise odometry;
   rt::EscalationConfig health;

@@ -24,7 +24,9 @@ SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const Sim
       odometry_queue_(kOdometryQueueDatagrams),
       drive_queue_(kDriveQueueCommands),
       odometry_source_(odometry_queue_),
-      drive_sink_(*this) {
+      drive_sink_(*this),
+      due_(kCastBatch),
+      cast_pool_(config.threads) {
   for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
     lidars_.push_back(std::make_unique<SimulatedLidar>(robot.lidars[unit], config.lidar, seed, unit));
   }
@@ -88,12 +90,15 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
     odometry_sim_.update(time_ns_, physics_dt_s_, robot_, world_, [&](const DatagramBytes& d) {
       if (!odometry_queue_.push(d)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
     });
-    for (const auto& lidar : lidars_) {
-      const drivers::RigidTransform world_from_sensor = world_from_base() * lidar->base_from_sensor;
-      for (; lidar->next_packet_ns <= time_ns_; lidar->next_packet_ns += lidar->sim.packet_period_ns()) {
-        LidarPacket packet;
-        lidar->sim.make_packet(lidar->next_packet_ns, world_from_sensor, world_, packet);
-        if (!lidar->queue.push(packet)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
+    for (std::size_t unit = 0; unit < lidars_.size(); ++unit) {
+      SimulatedLidar& lidar = *lidars_[unit];
+      const drivers::RigidTransform world_from_sensor = world_from_base() * lidar.base_from_sensor;
+      for (; lidar.next_packet_ns <= time_ns_; lidar.next_packet_ns += lidar.sim.packet_period_ns()) {
+        if (due_count_ == due_.size()) emit_due_packets();
+        DuePacket& due = due_[due_count_++];
+        due.unit = unit;
+        due.first_firing_ns = lidar.next_packet_ns;
+        due.world_from_sensor = world_from_sensor;
       }
     }
     if (time_ns_ >= next_path_ns_ && path_.size() < path_.capacity()) {
@@ -101,6 +106,22 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
       next_path_ns_ += kPathPeriodNs;
     }
   }
+  emit_due_packets();
+}
+
+void SimPlatform::emit_due_packets() {
+  auto cast = [this](std::size_t i) {
+    DuePacket& due = due_[i];
+    lidars_[due.unit]->sim.cast_packet(due.first_firing_ns, due.world_from_sensor, world_, due.cast);
+  };
+  cast_pool_.run(due_count_, cast);
+  for (std::size_t i = 0; i < due_count_; ++i) {
+    SimulatedLidar& lidar = *lidars_[due_[i].unit];
+    LidarPacket packet;
+    lidar.sim.emit_packet(due_[i].cast, packet);
+    if (!lidar.queue.push(packet)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
+  }
+  due_count_ = 0;
 }
 
 // The simulator stands for the robot's hardware: in real time it keeps its own time from

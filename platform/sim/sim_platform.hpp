@@ -14,6 +14,7 @@
 #include "drivers/velodyne_decoder.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/drive_command.hpp"
+#include "platform/sim/fork_join.hpp"
 #include "platform/sim/lidar_sim.hpp"
 #include "platform/sim/odometry_sim.hpp"
 #include "platform/sim/robot_sim.hpp"
@@ -95,7 +96,18 @@ class SimPlatform {
     std::int64_t next_packet_ns = 0;
   };
 
+  // A packet due from lidar `unit`, cast with the batch and emitted after it.
+  struct DuePacket {
+    std::size_t unit = 0;
+    std::int64_t first_firing_ns = 0;
+    drivers::RigidTransform world_from_sensor;
+    PacketCast cast;
+  };
+  static constexpr std::size_t kCastBatch = 64;
+
   drivers::RigidTransform world_from_base() const;
+  // Casts the due packets on the pool, then emits them in the order they fell due.
+  void emit_due_packets();
 
   const World& world_;
   RobotSim robot_;
@@ -113,6 +125,9 @@ class SimPlatform {
   QueueSource<DatagramBytes, drivers::kOdometryDatagramBytes> odometry_source_;
   DriveSink drive_sink_;
   std::vector<PathPoint> path_;
+  std::vector<DuePacket> due_;  // kCastBatch, preallocated
+  std::size_t due_count_ = 0;
+  ForkJoin cast_pool_;
   struct StampedPose {
     std::int64_t time_ns;
     TruePose pose;

@@ -18,6 +18,7 @@ talus_test(odometry_datagram_test SOURCES odometry_datagram_test.cpp LIBS talus_
 talus_test(drivers_vlp16_test SOURCES drivers_vlp16_test.cpp LIBS talus_drivers)
 talus_test(drivers_pcap_test SOURCES drivers_pcap_test.cpp LIBS talus_drivers)
 talus_test(sim_lidar_test SOURCES sim_lidar_test.cpp LIBS talus_platform)
+talus_test(fork_join_test SOURCES fork_join_test.cpp LIBS talus_platform LABELS threads)
 talus_test(drivers_scan_assembler_test SOURCES drivers_scan_assembler_test.cpp LIBS talus_drivers)
 talus_test(drivers_udp_source_test SOURCES drivers_udp_source_test.cpp LIBS talus_drivers LABELS threads)
 talus_test(drivers_point_cloud_test SOURCES drivers_point_cloud_test.cpp LIBS talus_drivers)

@@ -74,6 +74,20 @@ TEST(SimScenario, SameSeedSameSensorDataDifferentSeedDifferentNoise) {
   EXPECT_NE(lidar_digest(a + "/run.tlog"), lidar_digest(c + "/run.tlog"));
 }
 
+TEST(SimScenario, TheSensorDataDoNotDependOnHowManyThreadsCastTheRays) {
+  const std::string one = fresh_dir("sim-threads-1"), two = fresh_dir("sim-threads-2");
+  std::string config = read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml");
+  const std::size_t at = config.find("threads: ");
+  ASSERT_NE(at, std::string::npos);
+  config.replace(at, config.find(' ', at + 9) - at, "threads: 1");
+  const std::string inline_config = one + "-sim.yaml";
+  std::ofstream(inline_config) << config;
+  ASSERT_EQ(record_sim(one, "clutter", "husky", 5, 3.0, false, inline_config), 0);
+  ASSERT_EQ(record_sim(two, "clutter", "husky", 5, 3.0, false), 0);
+  EXPECT_NE(read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml").find("threads: 2"), std::string::npos);
+  EXPECT_EQ(lidar_digest(one + "/run.tlog"), lidar_digest(two + "/run.tlog"));
+}
+
 TEST(SimScenario, A128BeamLidarRunsClosedLoopAndReplaysBitForBit) {
   // The Husky with its VLP-16 swapped for a 128-beam lidar; record_sim verifies the
   // replay after recording and fails the run when it diverges.
