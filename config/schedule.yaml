@@ -1,7 +1,8 @@
 # The navigation executive's task table (DESIGN.md §1): the whole schedule at a glance.
 #
 # Rate groups are threads; the fastest gets SCHED_FIFO fifo_priority_max, each slower one a
-# step less (rate-monotonic). Periods must be harmonic. A task runs in every `divisor`-th
+# step less (rate-monotonic; of equal periods the one listed first ranks higher, and under
+# virtual time runs first in each tick). Periods must be harmonic. A task runs in every `divisor`-th
 # instance of its group, starting at instance `offset`; within an instance tasks run in
 # ascending `order` and may hand data straight down that chain. `budget_us` is the task's
 # execution-time budget: the budgets of the tasks sharing an instance must fit the group's
@@ -9,11 +10,11 @@
 fifo_priority_max: 80
 
 rate_groups:
+  - name: control          # 50 Hz: drive commands. First: it preempts sensing, and under
+    period_us: 20000       # virtual time the simulator can run ahead once it has run
+    cpu: 1
   - name: sensing          # 50 Hz: drain the lidar and odometry ports, then (at 10 Hz) see;
                            # the layers' heavy tasks take turns in different instances
-    period_us: 20000
-    cpu: 1
-  - name: control          # 50 Hz: drive commands
     period_us: 20000
     cpu: 1
   - name: slow             # 10 Hz: health and watchdog

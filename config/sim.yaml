@@ -2,9 +2,10 @@
 # robot are chosen on the command line; `--seed` overrides `seed` and the world's seed.
 seed: 1
 physics_hz: 200
-threads: 2                 # the simulated lidars' ray casts run on this many threads; the
-                           # executive waits for its devices under virtual time, so they
-                           # use the machine's other cores. The results do not depend on it.
+threads: 2                 # the simulated lidars' ray casts run on this many threads
+run_ahead: true            # under virtual time the platform advances to the next tick on a
+                           # thread of its own while the sensing tasks run (the drive's group
+                           # runs first: config/schedule.yaml). Neither changes the results.
 
 lidar:                     # every lidar of the robot (its YAML names their models)
   rotation_hz: 10

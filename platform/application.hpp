@@ -24,8 +24,9 @@ class Application {
  public:
   virtual ~Application() = default;
   virtual rt::Executive& executive() = 0;
-  // Devices stepped by virtual time, called before each tick (none by default).
-  virtual std::function<void(std::int64_t time_ns)> virtual_devices() { return {}; }
+  // Devices stepped by virtual time: sets the run's advance_devices (called before each
+  // tick) and, for devices that run ahead, devices_commanded (none by default).
+  virtual void attach_virtual_devices(rt::Executive::VirtualRun& /*run*/) {}
   // Devices and their threads, started before RUN and stopped after it.
   virtual void start_devices() {}
   virtual void stop_devices() {}

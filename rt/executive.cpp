@@ -116,6 +116,12 @@ void Executive::run_virtual(Tick ticks, const VirtualRun& options) {
            },
            [&](std::size_t g, std::uint64_t instance, std::int64_t release_ns) {
              run_instance(g, instance, release_ns, false);
+             const std::int64_t next_ns = release_ns + schedule_.base_period_ns;
+             // Never past the run's end: the devices' last state is its last tick's.
+             if (g == options.commanding_group && options.devices_commanded &&
+                 next_ns < static_cast<std::int64_t>(ticks) * schedule_.base_period_ns) {
+               options.devices_commanded(next_ns);
+             }
            },
            check);
   leave_run();

@@ -40,6 +40,13 @@ class Executive {
     // Devices stepped by virtual time (a simulator): brought up to each tick's time
     // before the tick's tasks are released.
     std::function<void(std::int64_t time_ns)> advance_devices;
+    // Devices that may run ahead of the tasks (a simulator on a core of its own): called
+    // with the next tick's time as soon as `commanding_group`, the only group that sends
+    // the devices commands, has run at a tick. The devices may then advance to that time
+    // while the other groups run, so tasks must read only device input stamped at or
+    // before their own tick. Not called at the run's last tick.
+    std::function<void(std::int64_t next_time_ns)> devices_commanded;
+    std::size_t commanding_group = 0;
     // Asked after every tick; false stops the run (a verifying replay's first divergence).
     std::function<bool()> keep_going;
     // Called from this thread every `progress_ticks`.

@@ -30,6 +30,13 @@ class SpscQueue {
     return true;
   }
 
+  // Consumer only: the oldest item, or nullptr when empty. It stays queued until pop().
+  const T* front() const noexcept {
+    const std::size_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail == head_.load(std::memory_order_acquire)) return nullptr;
+    return &items_[tail & mask_];
+  }
+
   // Consumer only.
   bool pop(T& item) noexcept {
     const std::size_t tail = tail_.load(std::memory_order_relaxed);

@@ -134,7 +134,7 @@ int record_run(const RecordRequest& request) {
     warning = executive.run_realtime(ticks, progress);
   } else {
     rt::Executive::VirtualRun run;
-    run.advance_devices = app->virtual_devices();
+    app->attach_virtual_devices(run);
     run.keep_going = [&] {
       if (request.after_tick) request.after_tick(*app);
       return !app->finished();

@@ -125,13 +125,26 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
 
 SimApp::~SimApp() { stop_devices(); }
 
-std::function<void(std::int64_t)> SimApp::virtual_devices() {
-  if (!platform_ || realtime_) return {};
-  return [this](std::int64_t time_ns) { platform_->advance_to(time_ns); };
+// Only the drive task commands the platform, so once its group has run at a tick the
+// platform may advance to the next one while the sensing tasks run. Not when the mission
+// is over: finished() already knows, since only the platform's progress at this tick and
+// the drive task decide it, and the run then stops after this tick.
+void SimApp::attach_virtual_devices(rt::Executive::VirtualRun& run) {
+  if (!platform_ || realtime_) return;
+  run.advance_devices = [this](std::int64_t time_ns) { platform_->catch_up_to(time_ns); };
+  run.devices_commanded = [this](std::int64_t next_time_ns) {
+    if (!finished()) platform_->advance_ahead_to(next_time_ns);
+  };
+  run.commanding_group = schedule_.tasks[*schedule_.find_task("drive")].group;
 }
 
 void SimApp::start_devices() {
-  if (platform_ && realtime_) platform_->start_thread();
+  if (!platform_) return;
+  if (realtime_) {
+    platform_->start_thread();
+  } else if (config_.run_ahead) {
+    platform_->start_ahead_thread();
+  }
 }
 
 void SimApp::stop_devices() {
@@ -148,9 +161,9 @@ rt::Tick SimApp::configured_ticks() const {
 // end and the robot has come to rest there.
 bool SimApp::finished() const {
   if (!platform_) return false;
-  const RobotSim& robot = platform_->robot();
-  return robot.disabled() || platform_->goals_reached() == world_info_.goals.size() ||
-         (drive_->done() && std::abs(robot.speed_mps()) < 0.01);
+  const SimPlatform::Progress& now = platform_->progress();
+  return now.disabled || now.goals_reached == world_info_.goals.size() ||
+         (drive_->done() && std::abs(now.speed_mps) < 0.01);
 }
 
 std::string SimApp::summary_fields() const {

@@ -29,7 +29,7 @@ class SimApp final : public Application {
   ~SimApp() override;
 
   rt::Executive& executive() override { return *executive_; }
-  std::function<void(std::int64_t)> virtual_devices() override;
+  void attach_virtual_devices(rt::Executive::VirtualRun& run) override;
   void start_devices() override;
   void stop_devices() override;
   rt::Tick configured_ticks() const override;

@@ -10,7 +10,7 @@ namespace talus::platform::sim {
 SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   const ConfigReader r(text, file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"seed", "physics_hz", "threads", "lidar", "wheel_odometry", "imu", "lio", "recorder", "health"});
+  r.allow_only(root, "", {"seed", "physics_hz", "threads", "run_ahead", "lidar", "wheel_odometry", "imu", "lio", "recorder", "health"});
   constexpr double kDeg = std::numbers::pi / 180.0;
   SimConfig c;
   c.text = text;
@@ -18,6 +18,7 @@ SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   c.seed = r.required<std::uint64_t>(root, "seed", "");
   c.physics_hz = r.required_in_range<double>(root, "physics_hz", "", 50, 2000);
   c.threads = r.required_in_range<std::size_t>(root, "threads", "", 1, 64);
+  c.run_ahead = r.required<bool>(root, "run_ahead", "");
 
   const YAML::Node lidar = r.map(root, "lidar", "");
   r.allow_only(lidar, "lidar", {"rotation_hz", "max_range_m", "range_noise_m", "dropout", "dust_max_range_m"});

@@ -20,6 +20,7 @@ struct SimConfig {
   std::uint64_t seed = 1;
   double physics_hz = 200;
   std::size_t threads = 1;  // the lidar's ray casts run on this many (results do not depend on it)
+  bool run_ahead = false;   // virtual time: advance a tick ahead on a thread of its own (nor on this)
   LidarSimConfig lidar;
   OdometryNoise odometry;
   rt::EscalationConfig health;

@@ -56,9 +56,10 @@ void SimPlatform::DriveSink::send(const rt::TaskContext&, std::span<const std::b
 }
 
 bool SimPlatform::true_pose_at(std::int64_t time_ns, TruePose& pose) const noexcept {
-  const std::size_t kept = std::min(poses_, kPoseHistory);
+  const std::size_t published = progress_.poses;
+  const std::size_t kept = std::min(published, kPoseHistory - kPosesWrittenAhead);
   for (std::size_t back = 1; back <= kept; ++back) {
-    const StampedPose& s = pose_history_[(poses_ - back) % kPoseHistory];
+    const StampedPose& s = pose_history_[(published - back) % kPoseHistory];
     if (s.time_ns <= time_ns) {
       pose = s.pose;
       return true;
@@ -88,7 +89,7 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
       ++goals_reached_;
     }
     odometry_sim_.update(time_ns_, physics_dt_s_, robot_, world_, [&](const DatagramBytes& d) {
-      if (!odometry_queue_.push(d)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
+      if (!odometry_queue_.push({visible_from_ns(), d})) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
     });
     for (std::size_t unit = 0; unit < lidars_.size(); ++unit) {
       SimulatedLidar& lidar = *lidars_[unit];
@@ -117,8 +118,8 @@ void SimPlatform::emit_due_packets() {
   cast_pool_.run(due_count_, cast);
   for (std::size_t i = 0; i < due_count_; ++i) {
     SimulatedLidar& lidar = *lidars_[due_[i].unit];
-    LidarPacket packet;
-    lidar.sim.emit_packet(due_[i].cast, packet);
+    Stamped<LidarPacket> packet{visible_from_ns(), {}};
+    lidar.sim.emit_packet(due_[i].cast, packet.bytes);
     if (!lidar.queue.push(packet)) dropped_packets_.fetch_add(1, std::memory_order_relaxed);
   }
   due_count_ = 0;
@@ -127,6 +128,7 @@ void SimPlatform::emit_due_packets() {
 // The simulator stands for the robot's hardware: in real time it keeps its own time from
 // rt/'s clock, on its own thread, exactly as a sensor runs on its own clock. No task does.
 void SimPlatform::start_thread() {
+  realtime_ = true;
   stop_.store(false, std::memory_order_relaxed);
   thread_ = std::thread([this] {
     const std::int64_t start_ns = rt::MonotonicClock::now_ns();
@@ -141,6 +143,65 @@ void SimPlatform::start_thread() {
 void SimPlatform::stop_thread() {
   stop_.store(true, std::memory_order_relaxed);
   if (thread_.joinable()) thread_.join();
+  if (ahead_thread_.joinable()) {
+    {
+      const std::lock_guard lock(ahead_mutex_);
+      ahead_stop_ = true;
+    }
+    ahead_wake_.notify_one();
+    ahead_thread_.join();
+  }
+  publish_progress();
+}
+
+void SimPlatform::start_ahead_thread() {
+  ahead_thread_ = std::thread([this] { ahead_loop(); });
+}
+
+void SimPlatform::ahead_loop() {
+  for (;;) {
+    std::int64_t target_ns = 0;
+    {
+      std::unique_lock lock(ahead_mutex_);
+      ahead_wake_.wait(lock, [this] { return ahead_stop_ || ahead_target_ns_ > ahead_reached_ns_; });
+      // A target set before the stop is still reached, so the platform ends on a tick.
+      if (ahead_target_ns_ <= ahead_reached_ns_) return;
+      target_ns = ahead_target_ns_;
+    }
+    advance_to(target_ns);
+    {
+      const std::lock_guard lock(ahead_mutex_);
+      ahead_reached_ns_ = target_ns;
+    }
+    ahead_done_.notify_one();
+  }
+}
+
+void SimPlatform::advance_ahead_to(std::int64_t time_ns) {
+  // The true-pose history's readers keep clear of kPosesWrittenAhead entries; a longer
+  // stride (a long tick, fast physics) is advanced inline instead.
+  if (!ahead_thread_.joinable() || (time_ns - time_ns_) / physics_dt_ns_ > std::int64_t{kPosesWrittenAhead}) {
+    advance_to(time_ns);
+    return;
+  }
+  {
+    const std::lock_guard lock(ahead_mutex_);
+    ahead_target_ns_ = time_ns;
+  }
+  ahead_wake_.notify_one();
+}
+
+void SimPlatform::catch_up_to(std::int64_t time_ns) {
+  if (ahead_thread_.joinable()) {
+    std::unique_lock lock(ahead_mutex_);
+    ahead_done_.wait(lock, [this] { return ahead_reached_ns_ >= ahead_target_ns_; });
+  }
+  advance_to(time_ns);
+  publish_progress();
+}
+
+void SimPlatform::publish_progress() noexcept {
+  progress_ = {robot_.disabled(), robot_.speed_mps(), goals_reached_, poses_};
 }
 
 }  // namespace talus::platform::sim

@@ -2,11 +2,21 @@
 // The simulated platform as the executive sees it: devices. A lidar emitting VLP-16 data
 // packets, odometry sources emitting datagrams, and a drive interface taking body velocity
 // commands — the same byte streams a robot's devices deliver, so everything from the
-// ports inwards is the robot's code. Under virtual time the executive steps it before each
-// tick; in real time it runs on its own thread against the monotonic clock.
+// ports inwards is the robot's code. Under virtual time the executive steps it tick by
+// tick, either inline or one tick ahead on a thread of its own (the same results); in real
+// time it runs on its own thread against the monotonic clock.
+//
+// Running ahead: the physics of the interval up to tick k + 1 needs only the drive
+// commands sent by tick k, so once the commanding group has run at tick k the platform may
+// advance to k + 1 while the sensing tasks of tick k run. Their input must then stay what
+// it would have been: every packet and datagram is stamped with the simulated time it was
+// made, and a task released at tick k takes only those stamped at or before k.
 #include <array>
 #include <atomic>
+#include <condition_variable>
+#include <limits>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -33,9 +43,27 @@ class SimPlatform {
 
   // Physics, sensors and drive up to `time_ns` of simulated time. One thread only.
   void advance_to(std::int64_t time_ns);
-  // Real time: advance on a thread of its own, paced by the monotonic clock.
+  // Real time: advance on a thread of its own, paced by the monotonic clock; packets and
+  // datagrams are visible to the tasks as soon as they are made.
   void start_thread();
+  // Stops either thread, after the advance it is in.
   void stop_thread();
+
+  // Virtual time, running ahead: advance_ahead_to() starts the advance to `time_ns` (on
+  // the thread start_ahead_thread() made, or inline without one); catch_up_to() waits
+  // for it before the tasks of tick `time_ns` run, advances inline what was not run
+  // ahead, and publishes progress().
+  void start_ahead_thread();
+  void advance_ahead_to(std::int64_t time_ns);
+  void catch_up_to(std::int64_t time_ns);
+  // What the run's end condition looks at, as of the last catch_up_to (or stop_thread).
+  struct Progress {
+    bool disabled = false;
+    double speed_mps = 0;
+    std::size_t goals_reached = 0;
+    std::size_t poses = 0;  // entries of the true-pose history published
+  };
+  const Progress& progress() const noexcept { return progress_; }
 
   // The packets of the robot's lidar `unit` (RobotConfig::lidars order).
   rt::LiveSource& lidar(std::size_t unit) noexcept { return lidars_[unit]->source; }
@@ -43,8 +71,9 @@ class SimPlatform {
   rt::LiveSink& drive() noexcept { return drive_sink_; }
 
   const RobotSim& robot() const noexcept { return robot_; }
-  // The true pose at simulated time `time_ns` within the last 2.5 s (the physics step at
-  // or before it), for scoring what the robot perceived then; false when older.
+  // The true pose at simulated time `time_ns` within the last 2.5 s of progress() (the
+  // physics step at or before it), for scoring what the robot perceived then; false when
+  // older.
   bool true_pose_at(std::int64_t time_ns, TruePose& pose) const noexcept;
   // The true path, a point every 0.1 s, for map.png.
   const std::vector<PathPoint>& path() const noexcept { return path_; }
@@ -61,20 +90,30 @@ class SimPlatform {
   using LidarPacket = std::array<std::byte, drivers::kVelodyneDataBytes>;
   using DriveBytes = std::array<std::byte, kDriveCommandBytes>;
 
-  template <class T, std::size_t N>
+  // A device's output and the simulated time from which a task may take it.
+  template <class Bytes>
+  struct Stamped {
+    std::int64_t visible_ns;
+    Bytes bytes;
+  };
+  static constexpr std::int64_t kVisibleAtOnce = std::numeric_limits<std::int64_t>::min();
+
+  template <class Bytes>
   class QueueSource final : public rt::LiveSource {
    public:
-    QueueSource(rt::SpscQueue<T>& queue) : queue_(queue) {}
-    std::size_t pop(const rt::TaskContext&, std::span<std::byte> into) override {
-      T item;
-      if (into.size() < N || !queue_.pop(item)) return 0;
-      std::memcpy(into.data(), item.data(), N);
-      return N;
+    QueueSource(rt::SpscQueue<Stamped<Bytes>>& queue) : queue_(queue) {}
+    std::size_t pop(const rt::TaskContext& context, std::span<std::byte> into) override {
+      const Stamped<Bytes>* next = queue_.front();
+      if (into.size() < sizeof(Bytes) || next == nullptr || next->visible_ns > context.time_ns) return 0;
+      std::memcpy(into.data(), next->bytes.data(), sizeof(Bytes));
+      Stamped<Bytes> taken;
+      queue_.pop(taken);
+      return sizeof(Bytes);
     }
-    std::size_t max_packet_bytes() const override { return N; }
+    std::size_t max_packet_bytes() const override { return sizeof(Bytes); }
 
    private:
-    rt::SpscQueue<T>& queue_;
+    rt::SpscQueue<Stamped<Bytes>>& queue_;
   };
 
   class DriveSink final : public rt::LiveSink {
@@ -91,8 +130,8 @@ class SimPlatform {
     SimulatedLidar(const LidarMount& mount, const LidarSimConfig& config, std::uint64_t seed, std::uint64_t unit);
     LidarSim sim;
     drivers::RigidTransform base_from_sensor;
-    rt::SpscQueue<LidarPacket> queue;
-    QueueSource<LidarPacket, drivers::kVelodyneDataBytes> source;
+    rt::SpscQueue<Stamped<LidarPacket>> queue;
+    QueueSource<LidarPacket> source;
     std::int64_t next_packet_ns = 0;
   };
 
@@ -106,6 +145,9 @@ class SimPlatform {
   static constexpr std::size_t kCastBatch = 64;
 
   drivers::RigidTransform world_from_base() const;
+  std::int64_t visible_from_ns() const noexcept { return realtime_ ? kVisibleAtOnce : time_ns_; }
+  void publish_progress() noexcept;
+  void ahead_loop();
   // Casts the due packets on the pool, then emits them in the order they fell due.
   void emit_due_packets();
 
@@ -120,9 +162,9 @@ class SimPlatform {
   double moving_time_s_ = 0;
   std::size_t goals_reached_ = 0;
   BodyCommand command_;
-  rt::SpscQueue<DatagramBytes> odometry_queue_;
+  rt::SpscQueue<Stamped<DatagramBytes>> odometry_queue_;
   rt::SpscQueue<DriveBytes> drive_queue_;
-  QueueSource<DatagramBytes, drivers::kOdometryDatagramBytes> odometry_source_;
+  QueueSource<DatagramBytes> odometry_source_;
   DriveSink drive_sink_;
   std::vector<PathPoint> path_;
   std::vector<DuePacket> due_;  // kCastBatch, preallocated
@@ -135,9 +177,19 @@ class SimPlatform {
   static constexpr std::size_t kPoseHistory = 512;  // 2.56 s of physics steps at 200 Hz
   std::array<StampedPose, kPoseHistory> pose_history_{};
   std::size_t poses_ = 0;
+  // The history's readers stay this many entries clear of the ones being written ahead.
+  static constexpr std::size_t kPosesWrittenAhead = 64;
+  Progress progress_;  // the tasks' thread's
   std::atomic<std::uint64_t> dropped_packets_{0};
+  bool realtime_ = false;
   std::atomic<bool> stop_{false};
   std::thread thread_;
+  // Running ahead: the time to advance to and the time reached, under ahead_mutex_.
+  std::mutex ahead_mutex_;
+  std::condition_variable ahead_wake_, ahead_done_;
+  std::int64_t ahead_target_ns_ = 0, ahead_reached_ns_ = 0;
+  bool ahead_stop_ = false;
+  std::thread ahead_thread_;
 };
 
 }  // namespace talus::platform::sim

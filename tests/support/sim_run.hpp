@@ -1,12 +1,17 @@
 #pragma once
 // Records simulated missions for tests through the same path `talus sim` takes.
+#include <gtest/gtest.h>
+
 #include <string>
 
 #include "demo_run.hpp"
 #include "platform/cli/sessions.hpp"
 #include "platform/config/config_reader.hpp"
 #include "platform/config/named_config.hpp"
+#include "platform/run_header.hpp"
 #include "platform/sim/sim_documents.hpp"
+#include "rt/crc32c.hpp"
+#include "rt/log_reader.hpp"
 
 namespace talus::testing {
 
@@ -32,6 +37,34 @@ inline double summary_number(const std::string& summary, const std::string& key)
   const std::size_t at = summary.find("\"" + key + "\": ");
   if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
   return std::stod(summary.substr(at + key.size() + 4));
+}
+
+// CRC-32C over the tick and payload of every record of one stream of a run's log, the
+// stream named by its line in the header's stream table ("=input lidar/velodyne
+// lidar_ingest"); 0 and a test failure when the log or the stream is not there.
+inline std::uint32_t stream_digest(const std::string& log_path, const std::string& declaration) {
+  std::string error;
+  const auto header = platform::read_run_header(log_path, error);
+  if (!header) {
+    ADD_FAILURE() << error;
+    return 0;
+  }
+  const std::size_t at = header->stream_table.find(declaration);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no stream " << declaration << " in " << header->stream_table;
+    return 0;
+  }
+  const auto stream = static_cast<std::uint16_t>(std::stoul(header->stream_table.substr(header->stream_table.rfind("stream.", at) + 7)));
+  rt::log::LogReader reader;
+  reader.open(log_path);
+  std::uint32_t crc = 0;
+  while (const auto r = reader.next()) {
+    if ((r->type == rt::log::RecordType::kInput || r->type == rt::log::RecordType::kOutput) && r->stream == stream) {
+      crc = rt::crc32c(std::as_bytes(std::span(&r->tick, 1)), crc);
+      crc = rt::crc32c(r->payload, crc);
+    }
+  }
+  return crc;
 }
 
 }  // namespace talus::testing

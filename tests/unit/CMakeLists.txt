@@ -24,6 +24,7 @@ talus_test(drivers_udp_source_test SOURCES drivers_udp_source_test.cpp LIBS talu
 talus_test(drivers_point_cloud_test SOURCES drivers_point_cloud_test.cpp LIBS talus_drivers)
 talus_test(robot_model_test SOURCES robot_model_test.cpp LIBS talus_platform)
 talus_test(sim_scenario_test SOURCES sim_scenario_test.cpp LIBS talus_platform)
+talus_test(sim_run_ahead_test SOURCES sim_run_ahead_test.cpp LIBS talus_platform LABELS threads)
 talus_test(sim_world_test SOURCES sim_world_test.cpp LIBS talus_platform)
 talus_test(sim_world_cast_test SOURCES sim_world_cast_test.cpp LIBS talus_platform ${TALUS_MALLOC_INTERPOSER} LABELS threads)
 talus_test(sim_world_hazard_test SOURCES sim_world_hazard_test.cpp LIBS talus_platform)

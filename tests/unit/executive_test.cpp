@@ -88,6 +88,26 @@ TEST(Executive, ReleasesGroupsFastestFirstAndTasksInChainOrder) {
   EXPECT_EQ(executive.accounting(0).completions.load(), 9u);
 }
 
+TEST(Executive, VirtualDevicesAdvanceBeforeEachTickAndRunAheadOnceTheirCommandingGroupHasRun) {
+  const auto schedule = talus::platform::load_validated_schedule(kTable, "t.yaml", {"slow_writer", "fast_a", "fast_b"});
+  Trace trace;
+  trace.events.reserve(64);
+  Probe writer('W', trace, nullptr, nullptr), a('a', trace, nullptr, nullptr), b('b', trace, nullptr, nullptr);
+  Executive executive(schedule, {&a, &b, &writer});
+  Executive::VirtualRun run;
+  // Devices events are logged with the tick of the time they are given: 'D' before a
+  // tick's tasks, 'N' (for the next tick) once the commanding group, fast, has run.
+  run.advance_devices = [&](std::int64_t time_ns) { trace.events.emplace_back(static_cast<Tick>(time_ns / 1'000'000), 'D'); };
+  run.devices_commanded = [&](std::int64_t next_ns) { trace.events.emplace_back(static_cast<Tick>(next_ns / 1'000'000), 'N'); };
+  run.commanding_group = 0;
+  executive.run_virtual(5, run);
+  const std::vector<std::pair<Tick, char>> expected = {
+      {0, 'D'}, {0, 'a'}, {0, 'b'}, {1, 'N'}, {0, 'W'}, {1, 'D'}, {1, 'a'}, {1, 'b'}, {2, 'N'},
+      {2, 'D'}, {2, 'a'}, {2, 'b'}, {3, 'N'}, {3, 'D'}, {3, 'a'}, {3, 'b'}, {4, 'N'},
+      {4, 'D'}, {4, 'a'}, {4, 'b'}, {4, 'W'}};  // none at the last tick: nothing follows it
+  EXPECT_EQ(trace.events, expected);
+}
+
 // Sleeps through `slow_ns` on every `every`-th instance.
 class Sluggard final : public Task {
  public:

@@ -7,9 +7,6 @@
 #include <fstream>
 
 #include "../support/sim_run.hpp"
-#include "platform/run_header.hpp"
-#include "rt/crc32c.hpp"
-#include "rt/log_reader.hpp"
 
 namespace {
 
@@ -51,18 +48,7 @@ INSTANTIATE_TEST_SUITE_P(Husky, PurposeBuiltWorld,
 
 // CRC-32C over every lidar packet a run recorded: the sensor's whole output.
 std::uint32_t lidar_digest(const std::string& log_path) {
-  std::string error;
-  const auto header = talus::platform::read_run_header(log_path, error);
-  EXPECT_TRUE(header) << error;
-  const std::size_t at = header->stream_table.find("=input lidar/velodyne lidar_ingest");
-  const auto stream = static_cast<std::uint16_t>(std::stoul(header->stream_table.substr(header->stream_table.rfind("stream.", at) + 7)));
-  talus::rt::log::LogReader reader;
-  reader.open(log_path);
-  std::uint32_t crc = 0;
-  while (const auto r = reader.next()) {
-    if (r->type == talus::rt::log::RecordType::kInput && r->stream == stream) crc = talus::rt::crc32c(r->payload, crc);
-  }
-  return crc;
+  return talus::testing::stream_digest(log_path, "=input lidar/velodyne lidar_ingest");
 }
 
 TEST(SimScenario, SameSeedSameSensorDataDifferentSeedDifferentNoise) {
@@ -72,20 +58,6 @@ TEST(SimScenario, SameSeedSameSensorDataDifferentSeedDifferentNoise) {
   ASSERT_EQ(record_sim(c, "rough", "husky", 4, 5.0, false), 0);
   EXPECT_EQ(lidar_digest(a + "/run.tlog"), lidar_digest(b + "/run.tlog"));
   EXPECT_NE(lidar_digest(a + "/run.tlog"), lidar_digest(c + "/run.tlog"));
-}
-
-TEST(SimScenario, TheSensorDataDoNotDependOnHowManyThreadsCastTheRays) {
-  const std::string one = fresh_dir("sim-threads-1"), two = fresh_dir("sim-threads-2");
-  std::string config = read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml");
-  const std::size_t at = config.find("threads: ");
-  ASSERT_NE(at, std::string::npos);
-  config.replace(at, config.find(' ', at + 9) - at, "threads: 1");
-  const std::string inline_config = one + "-sim.yaml";
-  std::ofstream(inline_config) << config;
-  ASSERT_EQ(record_sim(one, "clutter", "husky", 5, 3.0, false, inline_config), 0);
-  ASSERT_EQ(record_sim(two, "clutter", "husky", 5, 3.0, false), 0);
-  EXPECT_NE(read_text(std::string(TALUS_SOURCE_DIR) + "/config/sim.yaml").find("threads: 2"), std::string::npos);
-  EXPECT_EQ(lidar_digest(one + "/run.tlog"), lidar_digest(two + "/run.tlog"));
 }
 
 TEST(SimScenario, A128BeamLidarRunsClosedLoopAndReplaysBitForBit) {
