@@ -31,7 +31,7 @@ if(TALUS_BUILD_BENCHMARKS)
 endif()
 
 # talus-eval: perception scored against labelled data (tools/eval/).
-add_library(talus_eval STATIC eval/ground_score.cpp eval/traversability_score.cpp)
+add_library(talus_eval STATIC eval/ground_score.cpp eval/traversability_score.cpp eval/error_map.cpp)
 target_link_libraries(talus_eval PUBLIC talus_platform)
 add_executable(talus-eval eval/talus_eval.cpp)
 target_link_libraries(talus-eval PRIVATE talus_eval talus_platform)

@@ -30,18 +30,6 @@ Rgb verdict_colour(const nav::CellCost& c) {
           static_cast<std::uint8_t>(255 - 150 * f)};
 }
 
-Rgb truth_colour(Hazard h) {
-  switch (h) {
-    case Hazard::kSafe: return {255, 255, 255};
-    case Hazard::kNegative: return kNegative;
-    case Hazard::kObstacle: return kStep;
-    case Hazard::kLowCeiling: return kCeiling;
-    case Hazard::kStep: return kRough;
-    case Hazard::kSlope: return kSlope;
-  }
-  return kUnknown;
-}
-
 // Cell (cx, cy) of the robot frame (x forward, y left) at pixel column/row with x up the
 // page and y to the left.
 template <class Paint>
@@ -60,6 +48,18 @@ void paint_cells(RgbImage& image, int left, std::size_t side, Paint colour_of) {
 }
 
 }  // namespace
+
+Rgb truth_colour(Hazard h) noexcept {
+  switch (h) {
+    case Hazard::kSafe: return {255, 255, 255};
+    case Hazard::kNegative: return kNegative;
+    case Hazard::kObstacle: return kStep;
+    case Hazard::kLowCeiling: return kCeiling;
+    case Hazard::kStep: return kRough;
+    case Hazard::kSlope: return kSlope;
+  }
+  return kUnknown;
+}
 
 std::string short_range_title(const nav::Costmap& costmap) {
   return "SHORT RANGE  SCAN " + std::to_string(costmap.sequence);

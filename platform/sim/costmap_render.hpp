@@ -10,6 +10,7 @@
 #include "nav/short_range_layer.hpp"
 #include "platform/sim/robot_sim.hpp"
 #include "platform/sim/world/hazard_map.hpp"
+#include "platform/sim/world/rgb_image.hpp"
 
 namespace talus::platform::sim {
 
@@ -19,6 +20,9 @@ namespace talus::platform::sim {
 void write_costmap_png(const std::string& path, const std::string& title, const nav::Costmap& costmap,
                        std::size_t cells_per_side,
                        double resolution_m, const HazardMap* truth = nullptr, const TruePose* pose = nullptr);
+
+// A ground-truth hazard's colour in these pictures (white for traversable).
+Rgb truth_colour(Hazard h) noexcept;
 
 // "SHORT RANGE  SCAN n": the title of a short-range costmap's picture.
 std::string short_range_title(const nav::Costmap& costmap);

@@ -1,9 +1,10 @@
 // talus-eval traversability end to end: the Husky driven at the wall of the purpose-built
 // world; the short-range costmap, scored against the ground truth scan by scan, finds the
 // wall wherever it sees it and calls little traversable ground lethal; the last line is
-// the JSON record.
+// the JSON record; with --out it keeps the run and draws errors.png.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "../support/run_command.hpp"
@@ -13,8 +14,9 @@ namespace {
 
 TEST(TalusEvalTraversability, FindsTheWallAndEndsWithJson) {
   const std::string tool = std::string(TALUS_BINARY_DIR) + "/talus-eval traversability ";
+  const std::string out = talus::testing::fresh_dir("eval-wall");
   const auto run = talus::testing::run_command(tool + "--world " + TALUS_SOURCE_DIR + "/tests/worlds/wall_ahead.yaml" +
-                                               " --platform husky");
+                                               " --platform husky --out " + out);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
   ASSERT_EQ(last.rfind("{\"costmaps\": ", 0), 0u) << last;
@@ -27,6 +29,9 @@ TEST(TalusEvalTraversability, FindsTheWallAndEndsWithJson) {
   EXPECT_GT(summary_number(last, "obstacle_unknown"), 0.05);
   EXPECT_GT(summary_number(last, "boundary_cells"), 0.0);
   EXPECT_LT(summary_number(last, "false_positive_rate"), 0.05);
+  // The run is kept, with the picture of where it went wrong.
+  EXPECT_TRUE(std::filesystem::exists(out + "/run.tlog"));
+  EXPECT_GT(std::filesystem::file_size(out + "/errors.png"), 1000u);
   // Bad usage: exit code 2.
   EXPECT_EQ(talus::testing::run_command(tool + "--world moon").exit_code, 2);
 }

@@ -1,6 +1,7 @@
 // Scoring a costmap against the ground truth, cell by cell, on a hand-made case: a band of
 // obstacle across a small hazard map, and a costmap whose every verdict is chosen, so each
-// tally has a value worked out by hand. The boundary cells of the band are not scored.
+// tally has a value worked out by hand. The boundary cells of the band are not scored;
+// the error map holds each error at its truth cell.
 #include "tools/eval/traversability_score.hpp"
 
 #include <gtest/gtest.h>
@@ -48,7 +49,8 @@ TEST(TraversabilityScore, TalliesEachVerdictAgainstTheTruthOffItsBoundaries) {
   }
 
   talus::eval::TraversabilityScore score;
-  talus::eval::score_costmap(costmap, kSide, kResolution, {}, truth, 10.0, score);
+  talus::eval::ErrorMap errors(map);
+  talus::eval::score_costmap(costmap, kSide, kResolution, {}, truth, 10.0, score, &errors);
 
   EXPECT_EQ(score.costmaps, 1u);
   EXPECT_EQ(score.boundary_cells, 4u * kSide);  // columns 12, 13, 16, 17
@@ -65,6 +67,16 @@ TEST(TraversabilityScore, TalliesEachVerdictAgainstTheTruthOffItsBoundaries) {
   EXPECT_EQ(score.safe_lethal_by_reason[3], 1u);  // roughness
   EXPECT_EQ(score.safe_lethal_by_reason[1], 0u);
   EXPECT_DOUBLE_EQ(score.false_positive_rate(), 1.0 / 210.0);
+  // The error map holds the two errors where they are in the truth, and nothing else.
+  std::uint32_t false_positives = 0, misses = 0;
+  for (std::size_t i = 0; i < kSide * kSide; ++i) {
+    false_positives += errors.false_positives(i);
+    misses += errors.misses(i);
+  }
+  EXPECT_EQ(false_positives, 1u);
+  EXPECT_EQ(errors.false_positives(2 * kSide + 2), 1u);
+  EXPECT_EQ(misses, 1u);
+  EXPECT_EQ(errors.misses(3 * kSide + 14), 1u);
 }
 
 TEST(TraversabilityScore, PlacesCellsByTheTruePose) {

@@ -6,6 +6,7 @@
 //
 // Prints a line per scan and a total; the last line is a JSON object.
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -144,7 +145,7 @@ int traversability_command(int argc, char** argv) {
                   {"--duration-s", "S", "stop after S seconds of simulated time"},
                   {"--radius-m", "R", "cells within R metres of the robot (default 10)"},
                   {"--picture-every", "N", "with --out: DIR/costmap_NNNNN.png of every N-th costmap beside the truth"},
-                  {"--out", "DIR", "keep the run (run.tlog, map.png) here (default: a temporary directory)"}});
+                  {"--out", "DIR", "keep the run (run.tlog, map.png) and errors.png, where it went wrong, here (default: a temporary directory)"}});
   if (!cl.parse(argc, argv)) return 0;
   const double radius_m = cl.number("--radius-m").value_or(10.0);
   const std::uint64_t picture_every = cl.unsigned_value("--picture-every").value_or(0);
@@ -179,6 +180,7 @@ int traversability_command(int argc, char** argv) {
   const talus::eval::ScoredTruth hazards(hazard_map);
 
   talus::eval::TraversabilityScore score;
+  talus::eval::ErrorMap errors(hazard_map);
   std::uint64_t scored = 0;
   request.after_tick = [&](const talus::platform::Application& application) {
     const auto& app = static_cast<const talus::platform::sim::SimApp&>(application);
@@ -189,7 +191,7 @@ int traversability_command(int argc, char** argv) {
     talus::platform::sim::TruePose truth;
     if (!app.platform()->true_pose_at(costmap.pose.stamp_ns, truth)) return;
     talus::eval::score_costmap(costmap, layer.cells_per_side(), layer.config().settling.resolution_m, truth, hazards,
-                               radius_m, score);
+                               radius_m, score, &errors);
     if (out && picture_every > 0 && costmap.sequence % picture_every == 0) {
       // The picture is the tool's, not the stack's: its allocations are not counted.
       talus::rt::allocation_counter::disarm();
@@ -204,6 +206,10 @@ int traversability_command(int argc, char** argv) {
   const int code = talus::platform::cli::record_run(request);
   if (!scratch.empty()) std::filesystem::remove_all(scratch);
   if (code != 0) return code;
+  if (out) {
+    errors.write_png(*out + "/errors.png", "TRAVERSABILITY ERRORS  " + cl.value_or("--world", "mine") + "  " +
+                                               cl.value_or("--platform", "husky"));
+  }
 
   std::printf("\ntraversability of %s for %s: %llu costmaps, cells within %.1f m (%llu on hazard boundaries not scored)\n",
               cl.value_or("--world", "mine").c_str(), cl.value_or("--platform", "husky").c_str(),

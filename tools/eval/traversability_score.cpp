@@ -30,7 +30,7 @@ std::optional<ScoredTruth::Cell> ScoredTruth::at(double x_m, double y_m) const n
   const double fy = (y_m - hazards_.origin_y_m) / hazards_.resolution_m;
   if (!(fx >= 0 && fy >= 0 && fx < hazards_.cells_x && fy < hazards_.cells_y)) return std::nullopt;
   const std::size_t i = static_cast<std::size_t>(fy) * hazards_.cells_x + static_cast<std::size_t>(fx);
-  return Cell{hazards_.cells[i], boundary_[i]};
+  return Cell{hazards_.cells[i], boundary_[i], i};
 }
 
 double HazardTally::recall() const noexcept {
@@ -58,7 +58,7 @@ double TraversabilityScore::false_positive_rate() const noexcept {
 
 void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, double resolution_m,
                    const platform::sim::TruePose& truth, const ScoredTruth& hazards, double radius_m,
-                   TraversabilityScore& score) noexcept {
+                   TraversabilityScore& score, ErrorMap* errors) noexcept {
   ++score.costmaps;
   const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
   const double half = 0.5 * resolution_m * static_cast<double>(cells_per_side);
@@ -80,6 +80,7 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
         ++score.safe_seen;
         if (verdict.cost == nav::kCostLethal) {
           ++score.safe_lethal;
+          if (errors) errors->add_false_positive(truth_here->index);
           for (std::size_t bit = 0; bit < score.safe_lethal_by_reason.size(); ++bit) {
             if (verdict.reasons & (1u << bit)) ++score.safe_lethal_by_reason[bit];
           }
@@ -90,6 +91,9 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
       ++tally.cells;
       if (verdict.cost == nav::kCostLethal) ++tally.lethal;
       if (verdict.cost == nav::kCostUnknown) ++tally.unknown;
+      if (errors && verdict.cost != nav::kCostLethal && verdict.cost != nav::kCostUnknown) {
+        errors->add_miss(truth_here->index);
+      }
     }
   }
 }

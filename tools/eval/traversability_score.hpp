@@ -19,6 +19,7 @@
 #include "nav/short_range_layer.hpp"
 #include "platform/sim/robot_sim.hpp"
 #include "platform/sim/world/hazard_map.hpp"
+#include "tools/eval/error_map.hpp"
 
 namespace talus::eval {
 
@@ -29,6 +30,7 @@ class ScoredTruth {
   struct Cell {
     platform::sim::Hazard hazard;
     bool boundary;
+    std::size_t index;  // into the hazard map's cells
   };
   // The truth at a world point; nullopt outside the map.
   std::optional<Cell> at(double x_m, double y_m) const noexcept;
@@ -62,9 +64,10 @@ struct TraversabilityScore {
   double false_positive_rate() const noexcept;
 };
 
-// Adds `costmap`, taken with the robot at `truth`, to `score`.
+// Adds `costmap`, taken with the robot at `truth`, to `score`, and its errors to `errors`
+// when given.
 void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, double resolution_m,
                    const platform::sim::TruePose& truth, const ScoredTruth& hazards, double radius_m,
-                   TraversabilityScore& score) noexcept;
+                   TraversabilityScore& score, ErrorMap* errors = nullptr) noexcept;
 
 }  // namespace talus::eval
