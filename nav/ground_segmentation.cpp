@@ -81,7 +81,7 @@ void GroundSegmentation::fit_segment(std::size_t segment) noexcept {
   const double ground_below_sensor = -config_.sensor_height_m;
   // The segment's last ground line, which the next must continue.
   bool have_ground = false;
-  double ground_slope = 0, ground_offset = 0;
+  double ground_slope = 0, ground_offset = 0, ground_end_m = 0;
   // Marks a fitted line's bins, widened by extend_bins, as ground there if it is ground.
   const auto commit = [&](const LineFit& fit, std::size_t from_bin, std::size_t to_bin) {
     double slope = 0, offset = 0, rms = 0;
@@ -93,19 +93,26 @@ void GroundSegmentation::fit_segment(std::size_t segment) noexcept {
       // Ground goes on from ground: a line must start near where the segment's last
       // ground line reaches — the floor beyond the foot of a ramp the robot is on, far
       // below the sensor's own ground, is; the top of a box or a car beside it is not.
-      if (std::abs(start_z - (ground_slope * start_m + ground_offset)) > config_.max_start_height_m) return;
-    } else {
-      // The first must start near the ground below the sensor if it is flat, and no
-      // higher or lower than the steepest ground could have taken it from there: a
-      // sloping tunnel roof seen between two rings is not ground.
-      if (std::abs(slope) < config_.flat_slope && std::abs(offset - ground_below_sensor) > config_.max_start_height_m) {
+      // Lower is allowed by as much more as the steepest ground falls over the stretch
+      // between the two lines: past a crest or into a trench the ground falls out of the
+      // beams' sight and is seen again lower down.
+      const double rise = start_z - (ground_slope * start_m + ground_offset);
+      const double unseen_m = std::max(0.0, start_m - ground_end_m);
+      if (rise > config_.max_start_height_m || rise < -(config_.max_start_height_m + config_.max_slope * unseen_m)) {
         return;
       }
+    } else {
+      // The first must start no higher above the ground below the sensor than a step if
+      // it is flat (the top of a box is not ground; a floor below the foot of the ramp the
+      // robot stands on is), and no higher or lower than the steepest ground could have
+      // taken it from there: a sloping tunnel roof seen between two rings is not ground.
+      if (std::abs(slope) < config_.flat_slope && offset - ground_below_sensor > config_.max_start_height_m) return;
       if (std::abs(start_z - ground_below_sensor) > config_.max_start_height_m + config_.max_slope * start_m) return;
     }
     have_ground = true;
     ground_slope = slope;
     ground_offset = offset;
+    ground_end_m = (static_cast<double>(to_bin) + 0.5) * config_.bin_m;
     const std::size_t lo = from_bin > config_.extend_bins ? from_bin - config_.extend_bins : 0;
     const std::size_t hi = std::min(bins_ - 1, to_bin + config_.extend_bins);
     for (std::size_t bin = lo; bin <= hi; ++bin) {

@@ -1,5 +1,6 @@
 // Line-fit ground segmentation: analytic terrain labelled as it is (a plane at the sensor's
-// height, a gentle slope, a box, a wall, a steep ramp, the floor beyond a ramp's foot), its scoring against SemanticKITTI
+// height, a gentle slope, a box, a wall, a steep ramp, the floor beyond a ramp's foot, a
+// floor below the robot's plinth, the floor seen again past an edge), its scoring against SemanticKITTI
 // class ids, the real labelled KITTI scan, and no allocation per scan.
 #include "nav/ground_segmentation.hpp"
 
@@ -162,6 +163,50 @@ TEST(GroundSegmentation, TheFloorBeyondTheFootOfARampTheRobotStandsOnIsGround) {
   EXPECT_EQ(box.ground, 0u);
 }
 
+TEST(GroundSegmentation, AFlatFloorBelowTheSensorsGroundIsGroundAFlatTopAboveItIsNot) {
+  // The robot on a 2 m square plinth 0.5 m above a floor: every ring meets the floor
+  // (the steepest beam lands 1.18 m out), so the segment's first line is the floor. A
+  // 0.5 m box on the floor 6-8 m ahead has its top at the plinth's height.
+  const auto terrain = [](double x, double y) {
+    if (std::abs(x) < 1 && std::abs(y) < 1) return 0.0;
+    return x > 6 && x < 8 && std::abs(y) < 1 ? 0.0 : -0.5;
+  };
+  const auto points = ring_scan(0.55, terrain);
+  GroundSegmentationConfig config = config_at(0.55);
+  config.max_slope = 0.30;
+  GroundSegmentation segmentation(config);
+  const auto labels = label_all(segmentation, points);
+  GroundTally floor, top;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    const bool on_box = p.x_m > 5.9f && p.x_m < 8.1f && std::abs(p.y_m) < 1.1f;
+    if (on_box && p.z_m > -0.55f - 0.1f) top.add(labels[i]);
+    if (!on_box && p.z_m < -1.0f && std::hypot(p.x_m, p.y_m) < 15.0f) floor.add(labels[i]);
+  }
+  ASSERT_GT(floor.points, 5000u);
+  ASSERT_GT(top.points, 50u);
+  EXPECT_EQ(floor.ground, floor.points);
+  EXPECT_EQ(top.ground, 0u);
+}
+
+TEST(GroundSegmentation, TheFloorBelowAnEdgeSeenAgainFartherOutIsGround) {
+  // Flat ground to 2 m ahead, then a 0.5 m drop to a floor: no beam sees the drop's face,
+  // and the floor reappears 3.8 m out, too far down for a line bridging the unseen
+  // stretch (0.27 against max_slope 0.15). It is ground because the steepest ground could
+  // have fallen that far over the stretch; the drop itself is the settling's to judge.
+  const auto terrain = [](double x, double) { return x < 2 ? 0.0 : -0.5; };
+  const auto points = ring_scan(0.55, terrain);
+  GroundSegmentation segmentation(config_at(0.55));
+  const auto labels = label_all(segmentation, points);
+  GroundTally floor;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Point& p = points[i];
+    if (p.x_m > 4 && p.x_m < 12 && std::abs(p.y_m) < 1) floor.add(labels[i]);
+  }
+  ASSERT_GT(floor.points, 300u);
+  EXPECT_EQ(floor.ground, floor.points);
+}
+
 TEST(GroundSegmentation, PointsOutOfRangeOrNotFiniteAreUnknown) {
   std::vector<Point> points = {{100.0f, 0.0f, -1.0f}, {NAN, 0.0f, 0.0f}, {0.0f, INFINITY, 0.0f}};
   GroundSegmentation segmentation(config_at(1.0));
@@ -210,9 +255,9 @@ TEST(GroundSegmentationRealScan, KittiScanScoresAsRecorded) {
   segmentation.label(std::span<const drivers::CloudPoint>(cloud->points), std::span(labels));
   const eval::GroundScore s = eval::score_ground(labels, *classes);
   EXPECT_EQ(s.not_scored, 918u);
-  EXPECT_EQ(s.true_positives, 49'537u);
-  EXPECT_EQ(s.false_positives, 3'407u);
-  EXPECT_EQ(s.false_negatives, 659u);
+  EXPECT_EQ(s.true_positives, 49'576u);
+  EXPECT_EQ(s.false_positives, 3'412u);
+  EXPECT_EQ(s.false_negatives, 620u);
   EXPECT_GT(s.f1(), 0.95);
 }
 
@@ -223,7 +268,7 @@ TEST(TalusEvalGround, ScoresADirectoryAndEndsWithJson) {
   const auto run = testing::run_command(tool + "--dir " + dir + " --repeat 1");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const std::string last = run.output.substr(run.output.rfind('\n', run.output.size() - 2) + 1);
-  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9356, \"recall\": 0.9869, \"f1\": 0.9606, ", 0), 0u) << last;
+  EXPECT_EQ(last.rfind("{\"scans\": 1, \"precision\": 0.9356, \"recall\": 0.9876, \"f1\": 0.9609, ", 0), 0u) << last;
   // A label file that does not match its scan is refused with exit code 2.
   const auto mismatch = testing::run_command(tool + "--bin " + bin + " --label " + bin);
   EXPECT_EQ(mismatch.exit_code, 2);
