@@ -23,9 +23,9 @@ class ErrorMap {
   std::uint32_t false_positives(std::size_t cell) const noexcept { return false_positives_[cell]; }
   std::uint32_t misses(std::size_t cell) const noexcept { return misses_[cell]; }
 
-  // A picture, north up, 4 px a cell (at most 2400 px a side): the truth's hazards pale,
-  // traversable white, false positives red and misses blue, the stronger the more
-  // costmaps made them (full colour at a tenth of the run's worst cell), a metre grid every
+  // A picture, north up, up to 4 px a cell and at most 2400 px a side: the truth's hazards
+  // pale, traversable white, false positives red and misses blue, the stronger the more
+  // costmaps made them (full colour at a tenth of the run's worst cell), a grid line every
   // 10 m and a legend. Throws std::runtime_error naming the path when it cannot be written.
   void write_png(const std::string& path, const std::string& title) const;
 
