@@ -54,20 +54,30 @@ std::vector<GroundLabel> label_all(GroundSegmentation& segmentation, const std::
   return labels;
 }
 
-GroundSegmentationConfig config_at(double height_m) {
+// The library's defaults but for the sensor height (and, for the platforms' ramps, the
+// steepest ground line: navigation.yaml allows 0.30).
+GroundSegmentationConfig config_at(double height_m, double max_slope = GroundSegmentationConfig{}.max_slope) {
   GroundSegmentationConfig config;
   config.sensor_height_m = height_m;
+  config.max_slope = max_slope;
   return config;
 }
 
 // Points of one region of a scene, and how many of them were labelled ground.
 struct GroundTally {
   std::size_t points = 0, ground = 0;
-  void add(GroundLabel label) {
-    ++points;
-    ground += label == GroundLabel::kGround;
-  }
 };
+
+template <class Region>
+GroundTally tally(const std::vector<Point>& points, const std::vector<GroundLabel>& labels, Region in_region) {
+  GroundTally t;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!in_region(points[i])) continue;
+    ++t.points;
+    t.ground += labels[i] == GroundLabel::kGround;
+  }
+  return t;
+}
 
 TEST(GroundSegmentation, FlatGroundIsGroundAndABoxOnItIsNot) {
   // A 0.6 m box 6-8 m ahead, 2 m wide.
@@ -99,17 +109,12 @@ TEST(GroundSegmentation, AGentleSlopeIsGroundASteepWallIsNot) {
   const auto points = ring_scan(1.2, terrain);
   GroundSegmentation segmentation(config_at(1.2));
   const auto labels = label_all(segmentation, points);
-  GroundTally slope, wall;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (points[i].x_m > 1 && points[i].x_m < 25 && std::abs(points[i].y_m) < 5) {
-      slope.add(labels[i]);
-    }
-    // Face on. Seen edge-on, far out along a segment, the prototypes of a wall's foot climb
-    // a few centimetres a bin and read as a slope: a limit of fitting lines per segment.
-    if (points[i].x_m < -20.0f && std::abs(points[i].y_m) < 10 && points[i].z_m > -1.2f + 0.3f) {
-      wall.add(labels[i]);
-    }
-  }
+  const GroundTally slope = tally(points, labels, [](const Point& p) { return p.x_m > 1 && p.x_m < 25 && std::abs(p.y_m) < 5; });
+  // Face on. Seen edge-on, far out along a segment, the prototypes of a wall's foot climb
+  // a few centimetres a bin and read as a slope: a limit of fitting lines per segment.
+  const GroundTally wall = tally(points, labels, [](const Point& p) {
+    return p.x_m < -20.0f && std::abs(p.y_m) < 10 && p.z_m > -1.2f + 0.3f;
+  });
   ASSERT_GT(slope.points, 1000u);
   ASSERT_GT(wall.points, 100u);
   EXPECT_EQ(slope.ground, slope.points);
@@ -122,13 +127,10 @@ TEST(GroundSegmentation, ARampSteeperThanTheLimitIsObstacle) {
   const auto points = ring_scan(1.0, terrain);
   GroundSegmentation segmentation(config_at(1.0));
   const auto labels = label_all(segmentation, points);
-  GroundTally ramp;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    // On the ramp's upper part, well clear of its foot, and face on (see above).
-    if (points[i].z_m > -1.0f + 0.4f && points[i].x_m < 10 && std::abs(points[i].y_m) < 1.5f) {
-      ramp.add(labels[i]);
-    }
-  }
+  // On the ramp's upper part, well clear of its foot, and face on (see above).
+  const GroundTally ramp = tally(points, labels, [](const Point& p) {
+    return p.z_m > -1.0f + 0.4f && p.x_m < 10 && std::abs(p.y_m) < 1.5f;
+  });
   ASSERT_GT(ramp.points, 100u);
   EXPECT_EQ(ramp.ground, 0u);
 }
@@ -143,20 +145,14 @@ TEST(GroundSegmentation, TheFloorBeyondTheFootOfARampTheRobotStandsOnIsGround) {
     return x > -8.5 && x < -7.5 && std::abs(y) < 0.5 ? ground + 0.5 : ground;
   };
   const auto points = ring_scan(0.55, terrain);
-  GroundSegmentationConfig config = config_at(0.55);
-  config.max_slope = 0.30;  // navigation.yaml's: ramps the platforms climb
-  GroundSegmentation segmentation(config);
+  GroundSegmentation segmentation(config_at(0.55, 0.30));
   const auto labels = label_all(segmentation, points);
-  GroundTally floor, box;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Point& p = points[i];
-    if (p.x_m > -7.0f || p.x_m < -12.0f || std::abs(p.y_m) > 1.5f) continue;
-    if (p.z_m + 0.55f > -4.6f * static_cast<float>(rise) + 0.15f) {
-      box.add(labels[i]);
-    } else if (p.x_m > -7.4f || p.x_m < -8.6f || std::abs(p.y_m) > 0.6f) {
-      floor.add(labels[i]);
-    }
-  }
+  const auto behind = [](const Point& p) { return p.x_m <= -7.0f && p.x_m >= -12.0f && std::abs(p.y_m) <= 1.5f; };
+  const auto raised = [&](const Point& p) { return p.z_m + 0.55f > -4.6f * static_cast<float>(rise) + 0.15f; };
+  const GroundTally box = tally(points, labels, [&](const Point& p) { return behind(p) && raised(p); });
+  const GroundTally floor = tally(points, labels, [&](const Point& p) {
+    return behind(p) && !raised(p) && (p.x_m > -7.4f || p.x_m < -8.6f || std::abs(p.y_m) > 0.6f);
+  });
   ASSERT_GT(floor.points, 200u);
   ASSERT_GT(box.points, 20u);
   EXPECT_EQ(floor.ground, floor.points);
@@ -172,17 +168,13 @@ TEST(GroundSegmentation, AFlatFloorBelowTheSensorsGroundIsGroundAFlatTopAboveItI
     return x > 6 && x < 8 && std::abs(y) < 1 ? 0.0 : -0.5;
   };
   const auto points = ring_scan(0.55, terrain);
-  GroundSegmentationConfig config = config_at(0.55);
-  config.max_slope = 0.30;
-  GroundSegmentation segmentation(config);
+  GroundSegmentation segmentation(config_at(0.55, 0.30));
   const auto labels = label_all(segmentation, points);
-  GroundTally floor, top;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Point& p = points[i];
-    const bool on_box = p.x_m > 5.9f && p.x_m < 8.1f && std::abs(p.y_m) < 1.1f;
-    if (on_box && p.z_m > -0.55f - 0.1f) top.add(labels[i]);
-    if (!on_box && p.z_m < -1.0f && std::hypot(p.x_m, p.y_m) < 15.0f) floor.add(labels[i]);
-  }
+  const auto on_box = [](const Point& p) { return p.x_m > 5.9f && p.x_m < 8.1f && std::abs(p.y_m) < 1.1f; };
+  const GroundTally top = tally(points, labels, [&](const Point& p) { return on_box(p) && p.z_m > -0.55f - 0.1f; });
+  const GroundTally floor = tally(points, labels, [&](const Point& p) {
+    return !on_box(p) && p.z_m < -1.0f && std::hypot(p.x_m, p.y_m) < 15.0f;
+  });
   ASSERT_GT(floor.points, 5000u);
   ASSERT_GT(top.points, 50u);
   EXPECT_EQ(floor.ground, floor.points);
@@ -198,11 +190,7 @@ TEST(GroundSegmentation, TheFloorBelowAnEdgeSeenAgainFartherOutIsGround) {
   const auto points = ring_scan(0.55, terrain);
   GroundSegmentation segmentation(config_at(0.55));
   const auto labels = label_all(segmentation, points);
-  GroundTally floor;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Point& p = points[i];
-    if (p.x_m > 4 && p.x_m < 12 && std::abs(p.y_m) < 1) floor.add(labels[i]);
-  }
+  const GroundTally floor = tally(points, labels, [](const Point& p) { return p.x_m > 4 && p.x_m < 12 && std::abs(p.y_m) < 1; });
   ASSERT_GT(floor.points, 300u);
   EXPECT_EQ(floor.ground, floor.points);
 }
