@@ -1,13 +1,18 @@
 // DESIGN.md §5 for the drivers: once constructed, the per-packet and per-scan paths —
-// decoding, scan assembly with de-skew, the pcap reader, the UDP source — allocate nothing.
+// decoding, scan assembly with de-skew, the pcap reader, the UDP source, the CAN buses —
+// allocate nothing.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "drivers/pcap_reader.hpp"
+#include "drivers/slcan_bus.hpp"
+#include "drivers/virtual_can_bus.hpp"
 #include "drivers/scan_assembler.hpp"
 #include "drivers/udp_source.hpp"
 #include "drivers_test_support.hpp"
@@ -112,6 +117,38 @@ TEST(DriversAllocation, ReceivingAndPoppingDatagramsAllocatesNothing) {
   ::close(sender);
   EXPECT_EQ(counter::count(), before);
   EXPECT_EQ(popped, 30u);
+}
+
+TEST(DriversAllocation, SendingAndReceivingCanFramesAllocatesNothing) {
+  VirtualCanNetwork network;
+  auto a = network.attach("bus", 64);
+  auto b = network.attach("bus", 64);
+  // slcan over a socket pair: one end the bus, the other an adapter echoing nothing.
+  int ends[2];
+  ASSERT_EQ(socketpair(AF_UNIX, SOCK_STREAM, 0, ends), 0);
+  std::string error;
+  auto slcan = SlcanBus::adopt(ends[0], "slcan:pair", SlcanConfig{}, error);
+  ASSERT_TRUE(slcan) << error;
+  const char incoming[] = "t1232AABB\rT000001810\r#\r";
+  CanFrame frame;
+  frame.id = 0x201;
+  frame.dlc = 8;
+  std::size_t received = 0;
+  const std::uint64_t before = counter::count();
+  counter::arm();
+  for (int i = 0; i < 1000; ++i) {
+    a->send(frame);
+    received += b->receive(frame);
+    slcan->send(frame);
+    if (write(ends[1], incoming, sizeof incoming - 1) < 0) std::abort();
+    while (slcan->receive(frame)) ++received;
+    char drain[256];
+    if (read(ends[1], drain, sizeof drain) < 0) std::abort();
+  }
+  counter::disarm();
+  EXPECT_EQ(counter::count(), before);
+  EXPECT_EQ(received, 3000u);
+  close(ends[1]);
 }
 
 }  // namespace
