@@ -33,3 +33,4 @@ talus_fuzz_target(vlp16_decoder_fuzz SOURCE vlp16_decoder_fuzz.cpp LIBS talus_dr
 talus_fuzz_target(pcap_reader_fuzz SOURCE pcap_reader_fuzz.cpp LIBS talus_drivers CORPUS corpus/pcap_reader)
 talus_fuzz_target(pcd_reader_fuzz SOURCE pcd_reader_fuzz.cpp LIBS talus_drivers CORPUS corpus/pcd_reader)
 talus_fuzz_target(stl_bounds_fuzz SOURCE stl_bounds_fuzz.cpp LIBS talus_platform CORPUS corpus/stl_bounds)
+talus_fuzz_target(slcan_decoder_fuzz SOURCE slcan_decoder_fuzz.cpp LIBS talus_drivers CORPUS corpus/slcan_decoder)
