@@ -40,7 +40,9 @@ std::optional<CanBusSpec> parse_can_bus_spec(std::string_view text, std::string&
       error = "bus '" + std::string(text) + "': slcan-tcp needs HOST:PORT with a port from 1 to 65535";
       return std::nullopt;
     }
-    spec.target = std::string(rest.substr(0, port_colon));
+    std::string_view host = rest.substr(0, port_colon);
+    if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);  // [::1]
+    spec.target = std::string(host);
     spec.port = static_cast<std::uint16_t>(port);
     return spec;
   }

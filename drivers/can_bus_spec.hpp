@@ -2,7 +2,8 @@
 // Where a CAN bus is, as the command line and the robot's YAML name it:
 //   socketcan:IF           a SocketCAN interface (can0)
 //   slcan:PATH             an slcan adapter on a serial port or pseudo-terminal
-//   slcan-tcp:HOST:PORT    an slcan byte stream over TCP (ser2net, the drive emulator)
+//   slcan-tcp:HOST:PORT    an slcan byte stream over TCP (ser2net, the drive emulator);
+//                          an IPv6 host in brackets, [::1]
 //   virtual:NAME           the in-process bus of the simulator and the tests
 #include <cstdint>
 #include <memory>

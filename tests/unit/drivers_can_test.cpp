@@ -456,6 +456,9 @@ TEST(CanBusSpec, ParsesEachFormAndSaysWhatIsWrong) {
   EXPECT_EQ(s->kind, CanBusSpec::Kind::kSlcanTcp);
   EXPECT_EQ(s->target, "127.0.0.1");
   EXPECT_EQ(s->port, 5000);
+  s = parse_can_bus_spec("slcan-tcp:[::1]:5000", error);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->target, "::1");
   s = parse_can_bus_spec("virtual:sim", error);
   ASSERT_TRUE(s);
   EXPECT_EQ(s->kind, CanBusSpec::Kind::kVirtual);
