@@ -186,7 +186,8 @@ CanSendResult SlcanBus::send(const CanFrame& frame) noexcept {
 void SlcanBus::on_event(const SlcanEvent& event) noexcept {
   using Kind = SlcanEvent::Kind;
   slcan_.garbage_bytes += event.garbage_bytes;
-  if (event.garbage_bytes > 0) ++counters_.malformed;
+  // Garbage before a frame or a refusal is one malformed item; a malformed line is one too.
+  if (event.garbage_bytes > 0 && event.kind != Kind::kMalformed) ++counters_.malformed;
   switch (event.kind) {
     case Kind::kFrame:
       if (!ring_.push(event.frame)) ++counters_.receive_overflows;

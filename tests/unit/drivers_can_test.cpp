@@ -274,7 +274,7 @@ TEST(SlcanBus, OpensAnAdapterOnAPseudoTerminalAndExchangesFrames) {
   EXPECT_EQ(pty.read_for(50), "C\rS5\rO\r");
   // The adapter answers: done, refused (already open), then frames among garbage.
   pty.write_all("\r\a\r");
-  pty.write_all("t1232ABCD\r#garbage#T0000000A0\rF20\rr7FF2\r");
+  pty.write_all("t1232ABCD\r#garbage#T0000000A0\rF20\rt12\rr7FF2\r");
   const auto frames = receive_frames(*bus, bus->fd(), 3);
   ASSERT_EQ(frames.size(), 3u);
   EXPECT_TRUE(same_on_the_wire(frames[0], data_frame(0x123, {0xAB, 0xCD})));
@@ -285,7 +285,7 @@ TEST(SlcanBus, OpensAnAdapterOnAPseudoTerminalAndExchangesFrames) {
   EXPECT_EQ(s.acks, 2u);
   EXPECT_EQ(s.refusals, 1u);
   EXPECT_EQ(s.garbage_bytes, 9u);
-  EXPECT_EQ(bus->counters().malformed, 1u);
+  EXPECT_EQ(bus->counters().malformed, 2u);  // the garbage, and the cut frame "t12"
   ASSERT_EQ(bus->send(data_frame(0x601, {0x40, 0x41, 0x60, 0x00, 0, 0, 0, 0})), CanSendResult::kSent);
   EXPECT_EQ(pty.read_for(50), "t60184041600000000000\r");
 }
