@@ -183,6 +183,14 @@ CanSendResult SlcanBus::send(const CanFrame& frame) noexcept {
   return CanSendResult::kSent;
 }
 
+CanBusState SlcanBus::state() const noexcept {
+  // As the adapter's last status flags say (Lawicel's flags have no bus-off).
+  const std::uint8_t flags = slcan_.last_status_flags;
+  return flags & kSlcanStatusErrorPassive   ? CanBusState::kErrorPassive
+         : flags & kSlcanStatusErrorWarning ? CanBusState::kErrorWarning
+                                            : CanBusState::kErrorActive;
+}
+
 void SlcanBus::on_event(const SlcanEvent& event) noexcept {
   using Kind = SlcanEvent::Kind;
   slcan_.garbage_bytes += event.garbage_bytes;
@@ -197,9 +205,6 @@ void SlcanBus::on_event(const SlcanEvent& event) noexcept {
     case Kind::kTransmitAck: ++slcan_.transmit_acks; return;
     case Kind::kStatus:
       slcan_.last_status_flags = event.status_flags;
-      state_ = event.status_flags & kSlcanStatusErrorPassive   ? CanBusState::kErrorPassive
-               : event.status_flags & kSlcanStatusErrorWarning ? CanBusState::kErrorWarning
-                                                               : CanBusState::kErrorActive;
       return;
     case Kind::kOtherLine: ++slcan_.other_lines; return;
     case Kind::kMalformed: ++counters_.malformed; return;

@@ -52,7 +52,7 @@ class SlcanBus final : public CanBus {
 
   CanSendResult send(const CanFrame& frame) noexcept override;
   bool receive(CanFrame& frame) noexcept override;
-  CanBusState state() const noexcept override { return state_; }
+  CanBusState state() const noexcept override;
   CanBusCounters counters() const noexcept override { return counters_; }
   std::string_view name() const noexcept override { return name_; }
 
@@ -78,7 +78,6 @@ class SlcanBus final : public CanBus {
   std::array<char, kSlcanMaxLine> pending_{};
   std::size_t pending_from_ = 0, pending_to_ = 0;
   bool stream_ended_ = false;  // the other end closed: nothing more will come
-  CanBusState state_ = CanBusState::kErrorActive;
   CanBusCounters counters_;
   SlcanCounters slcan_;
 };

@@ -39,6 +39,10 @@ CanBusState next_bus_state(CanBusState state, const CanErrorReport& r) noexcept 
 std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface, const SocketCanConfig& config,
                                                  std::string& error) {
   const std::string name = "socketcan:" + interface;
+  if (interface.empty() || interface.size() >= IFNAMSIZ) {
+    error = name + ": an interface name is 1 to " + std::to_string(IFNAMSIZ - 1) + " characters";
+    return nullptr;
+  }
   const int fd = socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd < 0) {
     if (errno == EAFNOSUPPORT) {
@@ -51,10 +55,6 @@ std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface, c
     return nullptr;
   }
   std::unique_ptr<SocketCanBus> bus(new SocketCanBus(fd, name));
-  if (interface.empty() || interface.size() >= IFNAMSIZ) {
-    error = name + ": an interface name is 1 to " + std::to_string(IFNAMSIZ - 1) + " characters";
-    return nullptr;
-  }
   ifreq request{};
   std::memcpy(request.ifr_name, interface.c_str(), interface.size() + 1);
   if (ioctl(fd, SIOCGIFINDEX, &request) != 0) {
