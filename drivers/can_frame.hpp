@@ -2,6 +2,7 @@
 // One classic CAN 2.0 frame as every transport hands it over: an 11-bit (standard) or
 // 29-bit (extended) identifier, data or remote, 0-8 bytes.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 namespace talus::drivers {
@@ -23,6 +24,10 @@ struct CanFrame {
   // Identifier within its format's range and dlc within 0-8.
   bool valid() const noexcept { return id <= (extended ? kCanExtendedIdMax : kCanStandardIdMax) && dlc <= kCanMaxDataBytes; }
 };
+
+// The data bytes as bytes, for drivers/byte_order.hpp's loads and stores.
+inline const std::byte* payload(const CanFrame& frame) noexcept { return reinterpret_cast<const std::byte*>(frame.data.data()); }
+inline std::byte* payload(CanFrame& frame) noexcept { return reinterpret_cast<std::byte*>(frame.data.data()); }
 
 // Same frame on the wire: identifier, format, kind, length and the carried bytes (the
 // receive time is not part of it).

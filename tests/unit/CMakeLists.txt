@@ -45,3 +45,4 @@ talus_test(long_range_test SOURCES long_range_test.cpp LIBS talus_nav talus_driv
 talus_test(mid_range_test SOURCES mid_range_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(navigation_config_test SOURCES navigation_config_test.cpp LIBS talus_platform)
 talus_test(drivers_can_test SOURCES drivers_can_test.cpp LIBS talus_drivers LABELS threads)
+talus_test(drivers_cia402_test SOURCES drivers_cia402_test.cpp LIBS talus_drivers)
