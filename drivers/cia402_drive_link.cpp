@@ -200,6 +200,7 @@ void DriveLink::on_frame(const CanFrame& frame, std::uint32_t function, std::int
 void DriveLink::on_heartbeat(canopen::NmtState state, std::int64_t now_ns) noexcept {
   using canopen::NmtState;
   last_heartbeat_ns_ = now_ns;
+  nmt_state_ = state;
   if (phase_ == LinkPhase::kFailed) return;
   if (state == NmtState::kBootUp) {
     // Expected after a reset; anywhere else the drive restarted by itself (a supply dip)

@@ -63,6 +63,7 @@ class DriveLink {
   std::int64_t phase_since_ns() const noexcept { return phase_since_ns_; }
   bool enabled() const noexcept { return phase_ == LinkPhase::kEnabled; }
   const DriveFeedback& feedback() const noexcept { return feedback_; }
+  canopen::NmtState nmt_state() const noexcept { return nmt_state_; }  // its last heartbeat's
   const DriveConfig& config() const noexcept { return drive_; }
   std::uint16_t controlword() const noexcept { return controlword_; }
   std::uint64_t malformed_frames() const noexcept { return malformed_; }

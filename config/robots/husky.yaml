@@ -14,3 +14,11 @@ limits:
   max_tilt_deg: 25
   max_step_m: 0.10
   min_turn_radius_m: 0.0
+can:                         # the drives Talus masters (CiA 402). The stock A200 runs its own
+                             # motor controller; these are a CiA 402 retrofit's, as the
+                             # simulator emulates them: 4096-count encoders, 50:1 gearboxes
+                             # (1.0 m/s = 2894 rpm at the motor)
+  bus: virtual:husky         # socketcan:can0 on the robot, slcan:/dev/ttyACM0 on a bench
+  drives:
+    - {name: left, node_id: 1, wheel: left, velocity_unit: rpm, counts_per_rev: 4096, gear_ratio: 50}
+    - {name: right, node_id: 2, wheel: right, velocity_unit: rpm, counts_per_rev: 4096, gear_ratio: 50, polarity: -1}

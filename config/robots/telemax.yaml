@@ -16,3 +16,9 @@ limits:
   max_tilt_deg: 45
   max_step_m: 0.40
   min_turn_radius_m: 0.0
+can:                         # one drive per track (CiA 402, cyclic synchronous velocity),
+                             # counting encoder counts per second as EPOS4-class drives do
+  bus: virtual:telemax
+  drives:
+    - {name: left_track, node_id: 1, wheel: left, velocity_unit: counts_per_s, counts_per_rev: 2048, gear_ratio: 100}
+    - {name: right_track, node_id: 2, wheel: right, velocity_unit: counts_per_s, counts_per_rev: 2048, gear_ratio: 100, polarity: -1}

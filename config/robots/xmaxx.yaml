@@ -14,3 +14,8 @@ limits:
   max_tilt_deg: 20
   max_step_m: 0.06
   min_turn_radius_m: 0.9
+can:                         # the traction motor behind the centre differential (CiA 402,
+                             # 0.1 rpm units); the steering servo is not on CAN
+  bus: virtual:xmaxx
+  drives:
+    - {name: traction, node_id: 1, wheel: traction, velocity_unit: 0.1rpm, counts_per_rev: 4096, gear_ratio: 8}

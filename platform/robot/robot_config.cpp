@@ -54,7 +54,7 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
                                const std::string& urdf_text, const std::string& urdf_file) {
   const ConfigReader r(yaml_text, yaml_file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits", "settling"});
+  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits", "settling", "can"});
   RobotConfig c;
   c.text = yaml_text;
   c.file = yaml_file;
@@ -70,6 +70,12 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
   }
   if (!known) r.fail(root["kind"], "kind", "'" + kind + "' is not one of skid_steer, tracked, ackermann, legged");
   r.required<std::string>(root, "urdf", "");
+  if (root["can"]) {
+    if (c.kind == PlatformKind::kLegged) {
+      r.fail(root["can"], "can", "a legged robot takes its body velocity from Talus over UDP, not from CAN drives");
+    }
+    c.can = parse_can_config(r, root["can"], kind);
+  }
 
   RobotModelOptions options;
   if (root["base_link"]) options.base_link = NamedLink{r.required<std::string>(root, "base_link", ""), where(r, root["base_link"])};

@@ -2,11 +2,13 @@
 // A robot: config/robots/NAME.yaml (kind, lidars, motion limits) and the URDF beside it
 // (body, contacts, sensor mounts; see robot_model.hpp). The body dimensions below are the
 // URDF's, or the YAML's `body` box when the URDF has no chassis collision.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "drivers/lidar_model.hpp"
 #include "drivers/rigid_transform.hpp"
+#include "platform/config/can_config.hpp"
 #include "platform/robot/robot_model.hpp"
 
 namespace talus::platform {
@@ -32,6 +34,7 @@ struct RobotConfig {
   double max_speed_mps = 0, max_accel_mps2 = 0, max_yaw_rate_radps = 0;
   double max_tilt_rad = 0, max_step_m = 0, min_turn_radius_m = 0;
   bool stair_mode = false;  // settle on the contact envelopes (nav/settling.hpp): tracks on stairs
+  std::optional<CanConfig> can;  // its CiA 402 drives; none for a legged robot (body velocity over UDP)
   std::string text;  // the YAML as written, for log headers
   std::string file;
 };

@@ -90,6 +90,22 @@ std::string describe_robot(const RobotConfig& robot) {
         "turn radius %.2f m\n",
         robot.max_speed_mps, robot.max_accel_mps2, robot.max_yaw_rate_radps * kDegPerRad, robot.max_tilt_rad * kDegPerRad,
         robot.max_step_m, robot.min_turn_radius_m);
+  if (!robot.can) {
+    print(out, "  no CAN drives%s\n", robot.kind == PlatformKind::kLegged ? " (legged: body velocity over UDP)" : "");
+    return out;
+  }
+  const auto& master = robot.can->master;
+  print(out, "  CAN bus %s, master node %u (heartbeat every %u ms)\n", robot.can->bus.c_str(), unsigned{master.master_node},
+        unsigned{master.master_heartbeat_period_ms});
+  for (std::size_t i = 0; i < master.drives.size(); ++i) {
+    const auto& d = master.drives[i];
+    const bool csv = d.mode == drivers::cia402::OperationMode::kCyclicSyncVelocity;
+    print(out, "  drive %-12s node %3u  %-8s %s, %s, %.0f counts/rev, gear %g:1%s, heartbeat %u ms (lost after %u ms)\n",
+          d.name.c_str(), unsigned{d.node}, to_string(robot.can->roles[i]), csv ? "cyclic sync velocity" : "profile velocity",
+          std::string(drivers::cia402::to_string(d.units.velocity_unit)).c_str(), d.units.counts_per_motor_rev,
+          d.units.gear_ratio, d.units.polarity < 0 ? ", reversed" : "", unsigned{d.heartbeat_period_ms},
+          unsigned{d.heartbeat_timeout_ms});
+  }
   return out;
 }
 

@@ -34,3 +34,4 @@ talus_fuzz_target(pcap_reader_fuzz SOURCE pcap_reader_fuzz.cpp LIBS talus_driver
 talus_fuzz_target(pcd_reader_fuzz SOURCE pcd_reader_fuzz.cpp LIBS talus_drivers CORPUS corpus/pcd_reader)
 talus_fuzz_target(stl_bounds_fuzz SOURCE stl_bounds_fuzz.cpp LIBS talus_platform CORPUS corpus/stl_bounds)
 talus_fuzz_target(slcan_decoder_fuzz SOURCE slcan_decoder_fuzz.cpp LIBS talus_drivers CORPUS corpus/slcan_decoder)
+talus_fuzz_target(cia402_master_fuzz SOURCE cia402_master_fuzz.cpp LIBS talus_drivers RUNS 20000 CORPUS corpus/cia402_master)

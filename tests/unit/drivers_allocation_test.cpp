@@ -1,15 +1,18 @@
 // DESIGN.md §5 for the drivers: once constructed, the per-packet and per-scan paths —
-// decoding, scan assembly with de-skew, the pcap reader, the UDP source, the CAN buses —
-// allocate nothing.
+// decoding, scan assembly with de-skew, the pcap reader, the UDP source, the CAN buses,
+// the CiA 402 master and drive emulator — allocate nothing.
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "drivers/cia402_drive_emulator.hpp"
+#include "drivers/cia402_master.hpp"
 #include "drivers/pcap_reader.hpp"
 #include "drivers/slcan_bus.hpp"
 #include "drivers/virtual_can_bus.hpp"
@@ -149,6 +152,44 @@ TEST(DriversAllocation, SendingAndReceivingCanFramesAllocatesNothing) {
   EXPECT_EQ(counter::count(), before);
   EXPECT_EQ(received, 3000u);
   close(ends[1]);
+}
+
+TEST(DriversAllocation, MasteringDrivesThroughBootFaultsAndLostHeartbeatsAllocatesNothing) {
+  VirtualCanNetwork network;
+  auto master_bus = network.attach("can", 64);
+  auto rack = network.attach("can", 64);
+  cia402::MasterConfig config;
+  for (const int node : {1, 2}) {
+    cia402::DriveConfig drive;
+    drive.name = "drive";
+    drive.node = static_cast<canopen::NodeId>(node);
+    config.drives.push_back(drive);
+  }
+  cia402::Cia402Master master(*master_bus, config);
+  cia402::DriveEmulatorConfig left, right;
+  left.node = 1;
+  right.node = 2;
+  std::vector<cia402::Cia402DriveEmulator> drives = {cia402::Cia402DriveEmulator(left), cia402::Cia402DriveEmulator(right)};
+  const double wheels[2] = {2.0, -2.0};
+  std::size_t events = 0;
+  const std::uint64_t before = counter::count();
+  counter::arm();
+  for (auto& drive : drives) drive.power_on(0);
+  master.start(0);
+  for (std::int64_t now_ns = 0; now_ns < 4'000'000'000; now_ns += 10'000'000) {
+    if (now_ns == 1'000'000'000) drives[1].inject_fault(0x2310);
+    if (now_ns == 2'000'000'000) drives[0].set_heartbeat_silent(true);
+    if (now_ns == 2'500'000'000) drives[0].set_heartbeat_silent(false);
+    network.set_time_ns(now_ns);
+    cia402::serve_drives(*rack, drives, now_ns);
+    master.step(now_ns, wheels, false);
+    cia402::DriveEvent event;
+    while (master.pop_event(event)) ++events;
+  }
+  counter::disarm();
+  EXPECT_EQ(counter::count(), before);
+  EXPECT_TRUE(master.all_enabled());
+  EXPECT_GT(events, 30u);
 }
 
 }  // namespace
