@@ -106,6 +106,7 @@ void Cia402Master::step(std::int64_t now_ns, std::span<const double> wheel_radps
 
 void Cia402Master::shut_down() noexcept {
   for (DriveLink& link : links_) link.send_shutdown(bus_);
+  bus_.send(canopen::sync_frame());  // synchronous drives act on an RPDO at the next SYNC
 }
 
 }  // namespace talus::drivers::cia402

@@ -46,12 +46,12 @@ ssize_t SlcanBus::write_some(const char* bytes, std::size_t n) noexcept {
 }
 
 SlcanBus::~SlcanBus() {
-  if (fd_ >= 0) {
+  if (fd_ >= 0 && !config_.adapter_end) {
     // Leave the adapter closed, as found by the next user.
     const char close_channel[] = "C\r";
     [[maybe_unused]] const ssize_t n = write_some(close_channel, 2);
-    ::close(fd_);
   }
+  if (fd_ >= 0) ::close(fd_);
 }
 
 std::unique_ptr<SlcanBus> SlcanBus::adopt(int fd, std::string name, const SlcanConfig& config, std::string& error) {
@@ -131,6 +131,7 @@ std::unique_ptr<SlcanBus> SlcanBus::open_tcp(const std::string& host, std::uint1
 }
 
 bool SlcanBus::start(std::string& error) {
+  if (config_.adapter_end) return true;
   char commands[] = "C\rS6\rO\r";
   commands[3] = static_cast<char>('0' + slcan_bitrate_code(config_.bitrate));
   std::size_t written = 0;
@@ -199,6 +200,7 @@ void SlcanBus::on_event(const SlcanEvent& event) noexcept {
   switch (event.kind) {
     case Kind::kFrame:
       if (!ring_.push(event.frame)) ++counters_.receive_overflows;
+      if (config_.adapter_end) answer(event.frame.extended ? "Z\r" : "z\r");
       return;
     case Kind::kAck: ++slcan_.acks; return;
     case Kind::kNack: ++slcan_.refusals; return;
@@ -206,9 +208,25 @@ void SlcanBus::on_event(const SlcanEvent& event) noexcept {
     case Kind::kStatus:
       slcan_.last_status_flags = event.status_flags;
       return;
-    case Kind::kOtherLine: ++slcan_.other_lines; return;
-    case Kind::kMalformed: ++counters_.malformed; return;
+    case Kind::kOtherLine:
+      ++slcan_.other_lines;
+      if (config_.adapter_end) answer("\r");  // C, Sn, O, V...: done
+      return;
+    case Kind::kMalformed:
+      ++counters_.malformed;
+      if (config_.adapter_end) answer("\a");
+      return;
   }
+}
+
+void SlcanBus::answer(std::string_view reply) noexcept {
+  if (!flush() || reply.size() > pending_.size()) {
+    ++counters_.back_pressure_drops;
+    return;
+  }
+  std::copy(reply.begin(), reply.end(), pending_.begin());
+  pending_to_ = reply.size();
+  flush();
 }
 
 void SlcanBus::read_available() noexcept {

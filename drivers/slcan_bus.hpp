@@ -27,6 +27,10 @@ namespace talus::drivers {
 struct SlcanConfig {
   std::uint32_t bitrate = 500'000;  // one of Lawicel's S0-S8 rates, 10 kbit/s to 1 Mbit/s
   std::size_t receive_ring_frames = 256;
+  // The adapter's end of the line (the drive emulator on a bench): it sends no open or
+  // close commands, answers the host's commands with '\r' and each frame the host sends
+  // with z or Z, as an adapter does.
+  bool adapter_end = false;
 };
 
 // The S command's digit for `bitrate`, or -1 if slcan has none for it.
@@ -68,6 +72,8 @@ class SlcanBus final : public CanBus {
   bool flush() noexcept;
   void read_available() noexcept;
   void on_event(const SlcanEvent& event) noexcept;
+  // The adapter end's answer to the host, dropped (counted) if the stream is full.
+  void answer(std::string_view reply) noexcept;
 
   int fd_;
   bool is_socket_ = false;

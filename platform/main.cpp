@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <string>
 
+#include "platform/bench/bench_can_command.hpp"
 #include "platform/cli/command_line.hpp"
 #include "platform/cli/sessions.hpp"
 #include "platform/cli/subcommands.hpp"
@@ -24,6 +25,7 @@ const char* kUsage =
     "  demo      run the demonstration task set, record it, verify its own replay\n"
     "  replay    re-execute a recorded log under virtual time (--verify: bit for bit)\n"
     "  robot-info  what Talus derives from a URDF: footprint, clearance, contacts, mounts\n"
+    "  bench-can   bring a robot's CiA 402 drives up on a bench, run a step profile\n"
     "\n"
     "  talus <command> --help    options of one command\n"
     "  talus --version           build identification\n"
@@ -147,7 +149,8 @@ int version_command(int, char**) {
 int main(int argc, char** argv) {
   static constexpr talus::platform::cli::Subcommand kCommands[] = {
       {"demo", demo_command},       {"replay", replay_command}, {"robot-info", robot_info_command},
-      {"sim", sim_command},         {"--version", version_command},
+      {"sim", sim_command},         {"bench-can", talus::platform::bench::bench_can_command},
+      {"--version", version_command},
   };
   return talus::platform::cli::run_subcommands("talus", kUsage, kCommands, argc, argv);
 }

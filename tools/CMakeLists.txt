@@ -36,3 +36,8 @@ target_link_libraries(talus_eval PUBLIC talus_platform)
 add_executable(talus-eval eval/talus_eval.cpp)
 target_link_libraries(talus-eval PRIVATE talus_eval talus_platform)
 set_target_properties(talus-eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# talus-drive-emulator: emulated CiA 402 drives behind a software slcan adapter, for benches.
+add_executable(talus-drive-emulator drive_emulator.cpp)
+target_link_libraries(talus-drive-emulator PRIVATE talus_platform)
+set_target_properties(talus-drive-emulator PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -46,3 +46,5 @@ talus_test(mid_range_test SOURCES mid_range_test.cpp LIBS talus_nav talus_rt ${T
 talus_test(navigation_config_test SOURCES navigation_config_test.cpp LIBS talus_platform)
 talus_test(drivers_can_test SOURCES drivers_can_test.cpp LIBS talus_drivers LABELS threads)
 talus_test(drivers_cia402_test SOURCES drivers_cia402_test.cpp LIBS talus_drivers)
+talus_test(bench_can_test SOURCES bench_can_test.cpp LIBS talus_platform)
+add_dependencies(bench_can_test talus talus-drive-emulator)

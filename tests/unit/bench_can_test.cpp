@@ -1,0 +1,138 @@
+// `talus bench-can` and `talus-drive-emulator` as a technician runs them: a rehearsal on
+// emulated drives in virtual time (exact timings), a scripted fault that stops it, the
+// failures that must exit 1 at start, and the real thing over slcan TCP in real time —
+// with Talus as the host, and with Debian's python-can as an independent one.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "../support/run_command.hpp"
+
+namespace {
+
+using talus::testing::CommandResult;
+using talus::testing::run_command;
+
+const std::string kBin = TALUS_BINARY_DIR;
+
+CommandResult talus(const std::string& args) { return run_command(kBin + "/talus " + args); }
+
+std::string last_line(const std::string& output) {
+  const std::size_t end = output.find_last_not_of('\n');
+  const std::size_t start = output.rfind('\n', end);
+  return output.substr(start == std::string::npos ? 0 : start + 1, end + 1 - (start == std::string::npos ? 0 : start + 1));
+}
+
+// The emulator started in the background; its first line names where it serves:
+// "... on slcan-tcp:127.0.0.1:PORT" or "... on slcan:/dev/pts/N".
+struct EmulatorProcess {
+  explicit EmulatorProcess(const std::string& args) {
+    pipe = popen((kBin + "/talus-drive-emulator " + args + " 2>&1").c_str(), "r");
+    char line[256] = {};
+    if (pipe && std::fgets(line, sizeof line, pipe)) first_line = line;
+    const std::size_t on = first_line.find(" on ");
+    if (on != std::string::npos) bus = first_line.substr(on + 4, first_line.find('\n') - on - 4);
+    const std::size_t colon = first_line.rfind(':');
+    if (colon != std::string::npos) port = std::atoi(first_line.c_str() + colon + 1);
+  }
+  // Waits for it to end (it does when its host disconnects) and returns what it printed.
+  std::string finish() {
+    std::string rest;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) rest.append(buffer, n);
+    pclose(pipe);
+    return rest;
+  }
+  FILE* pipe = nullptr;
+  std::string first_line, bus;
+  int port = 0;
+};
+
+TEST(BenchCan, RehearsesOnEmulatedDrivesWithExactTimings) {
+  const CommandResult r = talus("bench-can --config husky --emulate --profile steps --step-s 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Boot-up 20 ms, 28 configuration SDOs, start, the first heartbeat at 330 ms, three
+  // controlwords; the bench sees "all enabled" on the next period.
+  EXPECT_NE(r.output.find("    0.360 s  right        enabled\n    0.370 s  all 2 drives enabled"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("profile: +1.82, 0, -1.82, 0 rad/s at every wheel, 1.0 s each"), std::string::npos);
+  // The RPDO leaves at period k, the drive applies it at that SYNC, and the TPDO that
+  // shows it moving answers the SYNC of k + 1: read at k + 2. The emulated motor's time
+  // constant is 50 ms.
+  EXPECT_NE(r.output.find("step 1 to +1.82 rad/s:  left latency 20 ms, 90% 130 ms"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopping: profile done"), std::string::npos);
+  const std::string json = last_line(r.output);
+  EXPECT_EQ(json.rfind("{\"bench\": \"can\", \"robot\": \"husky\", \"result\": \"ok\", \"enabled_after_s\": 0.370", 0), 0u) << json;
+  EXPECT_NE(json.find("{\"drive\": \"right\", \"step\": 3, \"to_radps\": -1.818, \"latency_ms\": 20.0, \"rise_90_ms\": 130.0"),
+            std::string::npos) << json;
+}
+
+TEST(BenchCan, AFaultStopsTheProfileAndExitsOne) {
+  const CommandResult r = talus("bench-can --config husky --emulate --profile steps --faults 3:2:fault=0x2310");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("    3.000 s  right        emergency 0x2310 (register 0x01) current"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("    3.000 s  stopping: right: fault"), std::string::npos) << r.output;
+  EXPECT_NE(last_line(r.output).find("\"result\": \"failed\", \"reason\": \"right: fault\""), std::string::npos);
+}
+
+TEST(BenchCan, ADriveThatNeverAnswersFailsTheBringUp) {
+  const CommandResult r = talus("bench-can --config husky --emulate --faults 0:1:bus-silent");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("    6.000 s  left         failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopping: left: failed"), std::string::npos) << r.output;
+}
+
+TEST(BenchCan, ABusThatCannotBeOpenedExitsOneSayingWhy) {
+  const CommandResult socketcan = talus("bench-can --config husky --bus socketcan:can0");
+  EXPECT_EQ(socketcan.exit_code, 1) << socketcan.output;
+  EXPECT_NE(socketcan.output.find("socketcan:can0: "), std::string::npos) << socketcan.output;
+  const CommandResult refused = talus("bench-can --config husky --bus slcan-tcp:127.0.0.1:1");
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find("slcan-tcp:127.0.0.1:1: cannot connect: Connection refused"), std::string::npos);
+  EXPECT_EQ(talus("bench-can --config spot").exit_code, 2);  // legged: no CAN drives
+  EXPECT_EQ(talus("bench-can --config husky --profile ramps").exit_code, 2);
+  EXPECT_EQ(talus("bench-can --config husky --faults 1:1:fault").exit_code, 2);  // needs --emulate
+}
+
+TEST(BenchCan, BringsUpTheEmulatorOverSlcanTcpInRealTime) {
+  EmulatorProcess emulator("--tcp 0 --once --duration-s 20 --robot husky");
+  ASSERT_GT(emulator.port, 0) << emulator.first_line;
+  const CommandResult r = talus("bench-can --config husky --bus slcan-tcp:127.0.0.1:" + std::to_string(emulator.port) +
+                                " --profile steps --step-s 0.3");
+  const std::string emulated = emulator.finish();
+  ASSERT_EQ(r.exit_code, 0) << r.output << emulated;
+  EXPECT_NE(r.output.find("all 2 drives enabled"), std::string::npos);
+  EXPECT_NE(last_line(r.output).find("\"result\": \"ok\""), std::string::npos) << r.output;
+  // Both ends saw the same session: the emulator's drives went operational and enabled,
+  // then were shut down when the bench ended.
+  EXPECT_NE(emulated.find("node   2  operational, operation enabled"), std::string::npos) << emulated;
+  EXPECT_NE(emulated.find("node   1  operational, ready to switch on"), std::string::npos) << emulated;
+  EXPECT_NE(emulated.find("the host disconnected"), std::string::npos) << emulated;
+}
+
+TEST(BenchCan, BringsUpTheTrackedRobotsEmulatorOverAPseudoTerminal) {
+  EmulatorProcess emulator("--pty --duration-s 3 --robot telemax");
+  ASSERT_EQ(emulator.bus.rfind("slcan:/dev/pts/", 0), 0u) << emulator.first_line;
+  const CommandResult r = talus("bench-can --config telemax --bus " + emulator.bus);
+  emulator.finish();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("right_track  enabled"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("all 2 drives enabled"), std::string::npos) << r.output;
+}
+
+TEST(BenchCan, DebiansPythonCanTalksCanopenToTheEmulator) {
+  if (std::system("/usr/bin/python3 -c 'import can' 2>/dev/null") != 0) {
+    GTEST_SKIP() << "Debian's python3-can is not installed (tools/install-deps installs it)";
+  }
+  EmulatorProcess emulator("--tcp 0 --once --duration-s 20 --robot husky");
+  ASSERT_GT(emulator.port, 0) << emulator.first_line;
+  const CommandResult host = run_command("/usr/bin/python3 " + std::string(TALUS_SOURCE_DIR) +
+                                         "/tests/support/canopen_python_host.py socket://127.0.0.1:" +
+                                         std::to_string(emulator.port) + " 2");
+  const std::string emulated = emulator.finish();
+  ASSERT_EQ(host.exit_code, 0) << host.output << emulated;
+  EXPECT_EQ(host.output, "boot-up\ndevice type 0x00020192\n");
+}
+
+}  // namespace
