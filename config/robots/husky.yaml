@@ -14,6 +14,8 @@ limits:
   max_tilt_deg: 25
   max_step_m: 0.10
   min_turn_radius_m: 0.0
+track_width_factor: 1.875    # effective over geometric track width (skid in turns): husky_control's
+                             # wheel_separation_multiplier
 can:                         # the drives Talus masters (CiA 402). The stock A200 runs its own
                              # motor controller; these are a CiA 402 retrofit's, as the
                              # simulator emulates them: 4096-count encoders, 50:1 gearboxes

@@ -16,6 +16,7 @@ limits:
   max_tilt_deg: 45
   max_step_m: 0.40
   min_turn_radius_m: 0.0
+track_width_factor: 1.5      # effective over geometric track width (skid in turns): an estimate
 can:                         # one drive per track (CiA 402, cyclic synchronous velocity),
                              # counting encoder counts per second as EPOS4-class drives do
   bus: virtual:telemax

@@ -54,7 +54,8 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
                                const std::string& urdf_text, const std::string& urdf_file) {
   const ConfigReader r(yaml_text, yaml_file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits", "settling", "can"});
+  r.allow_only(root, "", {"name", "kind", "urdf", "base_link", "body", "lidars", "limits", "settling", "can",
+                          "track_width_factor"});
   RobotConfig c;
   c.text = yaml_text;
   c.file = yaml_file;
@@ -108,6 +109,7 @@ RobotConfig parse_robot_config(const std::string& yaml_text, const std::string& 
     r.fail(root["settling"], "settling", "'" + settling + "' is not average or stair");
   }
   c.stair_mode = settling == "stair";
+  c.track_width_factor = r.in_range<double>(root, "track_width_factor", "", r.optional<double>(root, "track_width_factor", "", 1.0), 1.0, 4.0);
 
   const YAML::Node limits = r.map(root, "limits", "");
   r.allow_only(limits, "limits", {"max_speed_mps", "max_accel_mps2", "max_yaw_rate_degps", "max_tilt_deg",

@@ -31,6 +31,8 @@ struct RobotConfig {
   // From the model: the footprint, the chassis' height above its clearance, the wheels.
   double length_m = 0, width_m = 0, height_m = 0, ground_clearance_m = 0;
   double wheel_radius_m = 0, track_width_m = 0, wheelbase_m = 0;
+  // Skid-steer and tracked: the effective track width over the geometric one (skid in turns).
+  double track_width_factor = 1.0;
   double max_speed_mps = 0, max_accel_mps2 = 0, max_yaw_rate_radps = 0;
   double max_tilt_rad = 0, max_step_m = 0, min_turn_radius_m = 0;
   bool stair_mode = false;  // settle on the contact envelopes (nav/settling.hpp): tracks on stairs

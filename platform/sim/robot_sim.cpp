@@ -30,7 +30,7 @@ const char* to_string(FailureKind kind) noexcept {
 }
 
 RobotSim::RobotSim(const World& world, const RobotConfig& robot, Pose2 start)
-    : world_(world), robot_(robot) {
+    : world_(world), robot_(robot), kinematics_(robot_) {
   const Settled s = settle(start.x_m, start.y_m, start.yaw_rad);
   pose_ = s.pose;
   watch_x_m_ = pose_.x_m;
@@ -148,15 +148,9 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
   if (disabled()) return;
 
   // The platform's own constraints on what it can be asked to do.
-  double v_cmd = std::clamp(command.speed_mps, -robot_.max_speed_mps, robot_.max_speed_mps);
-  const double lat_cmd = robot_.kind == PlatformKind::kLegged
-                             ? std::clamp(command.lateral_mps, -0.5 * robot_.max_speed_mps, 0.5 * robot_.max_speed_mps)
-                             : 0.0;
-  double w_cmd = std::clamp(command.yaw_rate_radps, -robot_.max_yaw_rate_radps, robot_.max_yaw_rate_radps);
-  if (robot_.kind == PlatformKind::kAckermann && robot_.min_turn_radius_m > 0) {
-    const double w_max = std::abs(v_cmd) / robot_.min_turn_radius_m;
-    w_cmd = std::clamp(w_cmd, -w_max, w_max);
-  }
+  const BodyTwist limited = kinematics_.limit(command);
+  double v_cmd = limited.speed_mps;
+  const double lat_cmd = limited.lateral_mps, w_cmd = limited.yaw_rate_radps;
   wheel_speed_mps_ = approach(wheel_speed_mps_, v_cmd, robot_.max_accel_mps2 * dt_s);
   lateral_mps_ = approach(lateral_mps_, lat_cmd, robot_.max_accel_mps2 * dt_s);
   wheel_yaw_rate_radps_ = approach(wheel_yaw_rate_radps_, w_cmd, 4.0 * robot_.max_yaw_rate_radps * dt_s);

@@ -13,16 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "platform/kinematics/body_twist.hpp"
+#include "platform/kinematics/drive_kinematics.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/world.hpp"
 
 namespace talus::platform::sim {
 
-struct BodyCommand {
-  double speed_mps = 0;
-  double lateral_mps = 0;
-  double yaw_rate_radps = 0;
-};
+using BodyCommand = BodyTwist;
 
 struct TruePose {
   double x_m = 0, y_m = 0, z_m = 0;
@@ -84,6 +82,7 @@ class RobotSim {
 
   const World& world_;
   RobotConfig robot_;
+  DriveKinematics kinematics_;  // its limits are the platform's
   TruePose pose_;
   double speed_mps_ = 0, lateral_mps_ = 0, yaw_rate_radps_ = 0;
   double wheel_speed_mps_ = 0, wheel_yaw_rate_radps_ = 0;

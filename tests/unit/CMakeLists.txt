@@ -48,3 +48,4 @@ talus_test(drivers_can_test SOURCES drivers_can_test.cpp LIBS talus_drivers LABE
 talus_test(drivers_cia402_test SOURCES drivers_cia402_test.cpp LIBS talus_drivers)
 talus_test(bench_can_test SOURCES bench_can_test.cpp LIBS talus_platform)
 add_dependencies(bench_can_test talus talus-drive-emulator)
+talus_test(kinematics_test SOURCES kinematics_test.cpp LIBS talus_platform)

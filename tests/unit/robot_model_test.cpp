@@ -344,7 +344,7 @@ TEST(ShippedRobots, HuskyMastersTwoCia402DrivesOneMountedReversed) {
   EXPECT_FALSE(load_robot_config("spot").can);
 }
 
-// The Husky's YAML with its `can:` section (line 17 on) replaced.
+// The Husky's YAML with its `can:` section (line 19 on) replaced.
 std::string husky_yaml_with_can(const std::string& can) {
   std::string text = text_of(std::string(TALUS_SOURCE_DIR) + "/config/robots/husky.yaml");
   return text.substr(0, text.find("\ncan:") + 1) + can;
@@ -355,27 +355,27 @@ TEST(RobotYaml, CanMistakesNameFileLineAndKey) {
   const std::string left = "    - {name: left, node_id: 1, wheel: left, counts_per_rev: 4096, gear_ratio: 50}\n";
   const std::string right = "    - {name: right, node_id: 2, wheel: right, counts_per_rev: 4096, gear_ratio: 50}\n";
   EXPECT_EQ(error("can:\n  bus: can0\n  drives:\n" + left + right),
-            "husky.yaml:18: can.bus: bus 'can0': expected socketcan:IF, slcan:PATH, slcan-tcp:HOST:PORT or virtual:NAME "
+            "husky.yaml:20: can.bus: bus 'can0': expected socketcan:IF, slcan:PATH, slcan-tcp:HOST:PORT or virtual:NAME "
             "(e.g. socketcan:can0, slcan:/dev/ttyACM0, slcan-tcp:127.0.0.1:5000, virtual:sim)");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drives:\n" + left + left),
-            "husky.yaml:21: can.drives[1].node_id: 1 is 'left''s already");
+            "husky.yaml:23: can.drives[1].node_id: 1 is 'left''s already");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drives:\n" + left),
-            "husky.yaml:20: can.drives: a skid_steer robot needs a left and a right drive");
+            "husky.yaml:22: can.drives: a skid_steer robot needs a left and a right drive");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drives:\n" + left +
                   "    - {name: r, node_id: 2, wheel: traction, counts_per_rev: 1, gear_ratio: 1}\n"),
-            "husky.yaml:21: can.drives[1].wheel: a skid_steer robot's drives are left or right");
+            "husky.yaml:23: can.drives[1].wheel: a skid_steer robot's drives are left or right");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drives:\n" + left +
                   "    - {name: r, node_id: 2, wheel: right, counts_per_rev: 1, gear_ratio: 1, velocity_unit: rps}\n"),
-            "husky.yaml:21: can.drives[1].velocity_unit: 'rps' is not one of rpm, 0.1rpm, counts_per_s");
+            "husky.yaml:23: can.drives[1].velocity_unit: 'rps' is not one of rpm, 0.1rpm, counts_per_s");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drives:\n" + left +
                   "    - {name: r, node_id: 2, wheel: right, counts_per_rev: 1, gear_ratio: 1, heartbeat_timeout_ms: 40}\n"),
-            "husky.yaml:21: can.drives[1].heartbeat_timeout_ms: must exceed heartbeat_period_ms (50)");
+            "husky.yaml:23: can.drives[1].heartbeat_timeout_ms: must exceed heartbeat_period_ms (50)");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  master_node_id: 2\n  drives:\n" + left + right),
-            "husky.yaml:22: can.drives[1].node_id: is the master's own node id");
+            "husky.yaml:24: can.drives[1].node_id: is the master's own node id");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  sdo_timeout_ms: 0\n  drives:\n" + left + right),
-            "husky.yaml:19: can.sdo_timeout_ms: value 0 is outside [1, 10000]");
+            "husky.yaml:21: can.sdo_timeout_ms: value 0 is outside [1, 10000]");
   EXPECT_EQ(error("can:\n  bus: virtual:x\n  drive: []\n"),
-            "husky.yaml:19: can.drive: unknown key (expected one of: bus, master_node_id, heartbeat_period_ms, "
+            "husky.yaml:21: can.drive: unknown key (expected one of: bus, master_node_id, heartbeat_period_ms, "
             "boot_timeout_ms, boot_attempts, sdo_timeout_ms, sdo_retries, enable_timeout_ms, enable_attempts, "
             "fault_resets, node_resets, drives)");
 }
