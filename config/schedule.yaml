@@ -10,9 +10,9 @@
 fifo_priority_max: 80
 
 rate_groups:
-  - name: control          # 50 Hz: drive commands. First: it preempts sensing, and under
-    period_us: 20000       # virtual time the simulator can run ahead once it has run
-    cpu: 1
+  - name: control          # 100 Hz: drive commands and the CAN drives. First: it preempts
+    period_us: 10000       # sensing, and under virtual time the simulator can run ahead
+    cpu: 1                 # once it has run
   - name: sensing          # 50 Hz: drain the lidar and odometry ports, then (at 10 Hz) see;
                            # the layers' heavy tasks take turns in different instances
     period_us: 20000
@@ -54,10 +54,15 @@ tasks:
     offset: 4
     budget_us: 16000       # the VLP-16 mine: 14 ms median, 20 ms at the 99th percentile
     order: 5
-  - name: drive            # body velocity commands to the drive interface
+  - name: drive            # the body velocity to drive at (50 Hz)
     group: control
+    divisor: 2
     budget_us: 1000
     order: 0
+  - name: can_control      # CiA 402 master: feedback in, kinematics, RPDOs and SYNC out
+    group: control
+    budget_us: 1000
+    order: 1
   - name: health
     group: slow
     budget_us: 1000

@@ -59,7 +59,7 @@ std::string json_string(const char* text) {
 const std::vector<std::string>& SimApp::task_names() {
   static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "short_range",
                                                  "mid_range_scans", "mid_range",       "long_range",
-                                                 "drive",           rt::HealthTask::kName};
+                                                 "drive",           "can_control",     rt::HealthTask::kName};
   return names;
 }
 
@@ -77,6 +77,11 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   require_chain(schedule_, table.file, "short_range", "mid_range_scans");
   require_one_thread(schedule_, table.file, "mid_range_scans", "mid_range");
   require_chain(schedule_, table.file, "lidar_ingest", "long_range");
+  if (schedule_.tasks[*schedule_.find_task("drive")].group != schedule_.tasks[*schedule_.find_task("can_control")].group) {
+    throw ConfigException({{table.file, 0}, "tasks.can_control",
+                           "commands the drives as drive does: both must be in one rate group, which the simulator "
+                           "runs ahead of once it has run"});
+  }
   config_ = parse_sim_config(config.text, config.file);
   robot_ = parse_robot_config(robot.text, robot.file, urdf.text, urdf.file);
   const std::uint64_t seed = header.seed != 0 ? header.seed : config_.seed;
@@ -105,11 +110,16 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
   drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
                                        live ? &platform_->drive() : nullptr);
+  const std::int64_t can_period_ns = schedule_.tasks[*schedule_.find_task("can_control")].period_ns;
+  can_control_ = std::make_unique<CanControlTask>(journal, robot_, can_period_ns, drive_->output(),
+                                                  live ? platform_->can_received() : nullptr,
+                                                  live ? platform_->can_transmit() : nullptr);
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
+  drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
 
   executive_ = std::make_unique<rt::Executive>(
       schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
@@ -119,6 +129,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                      {"mid_range", mid_range_.get()},
                                                      {"long_range", long_range_.get()},
                                                      {"drive", drive_.get()},
+                                                     {"can_control", can_control_.get()},
                                                      {rt::HealthTask::kName, health_.get()}}));
   health_->attach(*executive_);
 }
@@ -187,8 +198,7 @@ std::string SimApp::summary_fields() const {
                 "\n  \"recoveries_per_km\": 0.0,\n  \"critical_failures\": %zu,\n  \"critical_failures_per_km\": %.3f,"
                 "\n  \"lidar_scans\": %" PRIu64 ",\n  \"lidar_malformed_packets\": %" PRIu64
                 ",\n  \"odometry_malformed_datagrams\": %" PRIu64 ",\n  \"device_queue_drops\": %" PRIu64
-                ",\n  \"lidar_dust_returns\": %" PRIu64 ",\n  \"lidar_dim_returns_dropped\": %" PRIu64
-                ",\n  \"failures\": [",
+                ",\n  \"lidar_dust_returns\": %" PRIu64 ",\n  \"lidar_dim_returns_dropped\": %" PRIu64,
                 platform_->goals_reached() == world_info_.goals.size() ? "true" : "false", platform_->goals_reached(),
                 world_info_.goals.size(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
@@ -196,6 +206,19 @@ std::string SimApp::summary_fields() const {
                 lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
                 platform_->dust_returns(), lidar_dim);
   text += buffer;
+  if (const auto* master = can_control_->master()) {
+    const CanControlCounters& can = can_control_->counters();
+    const drivers::CanBusCounters bus = platform_->can_counters();
+    std::snprintf(buffer, sizeof buffer,
+                  ",\n  \"can_drives\": %zu,\n  \"can_enabled_after_s\": %.3f,\n  \"can_events\": %" PRIu64
+                  ",\n  \"can_safety_stops\": %" PRIu64 ",\n  \"can_drive_faults\": %" PRIu64
+                  ",\n  \"can_heartbeats_lost\": %" PRIu64 ",\n  \"can_frames_sent\": %" PRIu64
+                  ",\n  \"can_frames_received\": %" PRIu64,
+                  master->drive_count(), can.enabled_after_s, can.events, can.safety_stops, can.faults,
+                  can.heartbeats_lost, bus.received, bus.sent);
+    text += buffer;
+  }
+  text += ",\n  \"failures\": [";
   for (std::size_t i = 0; i < failures; ++i) {
     const Failure& f = robot.failures()[i];
     std::snprintf(buffer, sizeof buffer, "%s\n    {\"kind\": \"%s\", \"time_s\": %.2f, \"x_m\": %.2f, \"y_m\": %.2f, \"detail\": %s}",

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "platform/application.hpp"
+#include "platform/control/can_control_task.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
@@ -55,6 +56,7 @@ class SimApp final : public Application {
   std::unique_ptr<MidRangeTask> mid_range_;
   std::unique_ptr<LongRangeTask> long_range_;
   std::unique_ptr<DriveTask> drive_;
+  std::unique_ptr<CanControlTask> can_control_;
   std::unique_ptr<rt::HealthTask> health_;
   std::unique_ptr<rt::Executive> executive_;
   bool realtime_ = false;

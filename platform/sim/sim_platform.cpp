@@ -21,12 +21,14 @@ SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const Sim
       odometry_sim_(config.odometry, seed),
       physics_dt_s_(1.0 / config.physics_hz),
       physics_dt_ns_(static_cast<std::int64_t>(1e9 / config.physics_hz)),
+      kinematics_(robot),
       odometry_queue_(kOdometryQueueDatagrams),
       drive_queue_(kDriveQueueCommands),
       odometry_source_(odometry_queue_),
       drive_sink_(*this),
       due_(kCastBatch),
       cast_pool_(config.threads) {
+  if (robot.can) can_ = std::make_unique<SimulatedDrives>(robot);
   for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
     lidars_.push_back(std::make_unique<SimulatedLidar>(robot.lidars[unit], config.lidar, seed, unit));
   }
@@ -40,7 +42,37 @@ SimPlatform::SimulatedLidar::SimulatedLidar(const LidarMount& mount, const Lidar
       queue(static_cast<std::size_t>(kLidarQueueNs / mount.model.packet_period_ns()) + 1),
       source(queue) {}
 
+// Under virtual time the frames the drives make ahead of the polling tick wait for it
+// (start_thread() lets real time see them at once, as it sees packets).
+SimPlatform::SimulatedDrives::SimulatedDrives(const RobotConfig& robot)
+    : drive_end(network.attach("drives")), master_end(network.attach("drives")), roles(robot.can->roles),
+      source(*master_end, true), sink(*master_end) {
+  for (const auto& drive : robot.can->master.drives) {
+    drives.emplace_back(drivers::cia402::DriveEmulatorConfig{drive.node, drive.units, 0.05, 20'000'000, true});
+    drives.back().power_on(0);
+    units.push_back(drive.units);
+  }
+}
+
 SimPlatform::~SimPlatform() { stop_thread(); }
+
+BodyCommand SimPlatform::step_drives() {
+  can_->network.set_time_ns(time_ns_);
+  drivers::cia402::serve_drives(*can_->drive_end, can_->drives, time_ns_);
+  DriveSetpoints wheels;
+  for (std::size_t i = 0; i < can_->drives.size(); ++i) {
+    const auto velocity = static_cast<std::int32_t>(std::lround(can_->drives[i].velocity()));
+    const double wheel_radps = drivers::cia402::wheel_radps_from_drive(can_->units[i], velocity);
+    switch (can_->roles[i]) {
+      case DriveRole::kLeft: wheels.left_radps = wheel_radps; break;
+      case DriveRole::kRight: wheels.right_radps = wheel_radps; break;
+      case DriveRole::kTraction: wheels.traction_radps = wheel_radps; break;
+    }
+  }
+  // The steering servo is not on CAN: it follows the body velocity datagram's curvature.
+  wheels.steering_rad = kinematics_.inverse(command_).steering_rad;
+  return kinematics_.forward(wheels);
+}
 
 std::uint64_t SimPlatform::dust_returns() const noexcept {
   std::uint64_t total = 0;
@@ -78,7 +110,7 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
     for (DriveBytes bytes; drive_queue_.pop(bytes);) {
       if (const auto c = decode_drive_command(bytes)) command_ = *c;
     }
-    robot_.step(physics_dt_s_, command_);
+    robot_.step(physics_dt_s_, can_ ? step_drives() : command_);
     time_ns_ += physics_dt_ns_;
     pose_history_[poses_++ % kPoseHistory] = {time_ns_, robot_.pose()};
     if (std::abs(robot_.speed_mps()) > kMovingMps) moving_time_s_ += physics_dt_s_;
@@ -129,6 +161,7 @@ void SimPlatform::emit_due_packets() {
 // rt/'s clock, on its own thread, exactly as a sensor runs on its own clock. No task does.
 void SimPlatform::start_thread() {
   realtime_ = true;
+  if (can_) can_->source.hold_later_frames(false);
   stop_.store(false, std::memory_order_relaxed);
   thread_ = std::thread([this] {
     const std::int64_t start_ns = rt::MonotonicClock::now_ns();

@@ -1,8 +1,10 @@
 #pragma once
 // The simulated platform as the executive sees it: devices. A lidar emitting VLP-16 data
-// packets, odometry sources emitting datagrams, and a drive interface taking body velocity
-// commands — the same byte streams a robot's devices deliver, so everything from the
-// ports inwards is the robot's code. Under virtual time the executive steps it tick by
+// packets, odometry sources emitting datagrams, and the drives: for a robot with a `can:`
+// section, CiA 402 drive emulators on a virtual CAN bus whose wheel speeds move the robot
+// (so every mission runs the CiA 402 master); for a legged robot, the body velocity
+// datagram its controller takes — the same byte streams a robot's devices deliver, so
+// everything from the ports inwards is the robot's code. Under virtual time the executive steps it tick by
 // tick, either inline or one tick ahead on a thread of its own (the same results); in real
 // time it runs on its own thread against the monotonic clock.
 //
@@ -20,8 +22,12 @@
 #include <thread>
 #include <vector>
 
+#include "drivers/cia402_drive_emulator.hpp"
 #include "drivers/rigid_transform.hpp"
 #include "drivers/velodyne_decoder.hpp"
+#include "drivers/virtual_can_bus.hpp"
+#include "platform/control/journaled_can_bus.hpp"
+#include "platform/kinematics/drive_kinematics.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/drive_command.hpp"
 #include "platform/sim/fork_join.hpp"
@@ -69,6 +75,11 @@ class SimPlatform {
   rt::LiveSource& lidar(std::size_t unit) noexcept { return lidars_[unit]->source; }
   rt::LiveSource& odometry() noexcept { return odometry_source_; }
   rt::LiveSink& drive() noexcept { return drive_sink_; }
+  // The CAN bus of the drives as the control task's ports see it; null without CAN drives.
+  rt::LiveSource* can_received() noexcept { return can_ ? &can_->source : nullptr; }
+  rt::LiveSink* can_transmit() noexcept { return can_ ? &can_->sink : nullptr; }
+  // The drives' end of the bus: what they received (the master's frames) and sent.
+  drivers::CanBusCounters can_counters() const noexcept { return can_ ? can_->drive_end->counters() : drivers::CanBusCounters{}; }
 
   const RobotSim& robot() const noexcept { return robot_; }
   // The true pose at simulated time `time_ns` within the last 2.5 s of progress() (the
@@ -144,6 +155,22 @@ class SimPlatform {
   };
   static constexpr std::size_t kCastBatch = 64;
 
+  // The drives on their bus: the emulators behind one endpoint, the master's endpoint
+  // behind the control task's ports.
+  struct SimulatedDrives {
+    explicit SimulatedDrives(const RobotConfig& robot);
+    drivers::VirtualCanNetwork network;
+    std::unique_ptr<drivers::VirtualCanBus> drive_end, master_end;
+    std::vector<drivers::cia402::Cia402DriveEmulator> drives;
+    std::vector<drivers::cia402::DriveUnits> units;
+    std::vector<DriveRole> roles;
+    CanBusSource source;
+    CanBusSink sink;
+  };
+  // One physics step of the drives: their frames, their motors; the body twist the
+  // wheels now make.
+  BodyCommand step_drives();
+
   drivers::RigidTransform world_from_base() const;
   std::int64_t visible_from_ns() const noexcept { return realtime_ ? kVisibleAtOnce : time_ns_; }
   void publish_progress() noexcept;
@@ -162,6 +189,8 @@ class SimPlatform {
   double moving_time_s_ = 0;
   std::size_t goals_reached_ = 0;
   BodyCommand command_;
+  DriveKinematics kinematics_;
+  std::unique_ptr<SimulatedDrives> can_;  // null for a robot without CAN drives
   rt::SpscQueue<Stamped<DatagramBytes>> odometry_queue_;
   rt::SpscQueue<DriveBytes> drive_queue_;
   QueueSource<DatagramBytes> odometry_source_;

@@ -94,14 +94,41 @@ TEST(SimScenario, TwoLidarsOnTheTelemaxEachRecordTheirOwnStream) {
   EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0);
 }
 
+TEST(SimScenario, EveryMissionDrivesThroughTheCia402MasterAndReplaysItsFrames) {
+  const std::string dir = fresh_dir("sim-can");
+  ASSERT_EQ(record_sim(dir, "rough", "husky", 0, 3.0, true), 0);  // replay verified
+  const std::string summary = read_text(dir + "/summary.json");
+  // The same bring-up as `talus bench-can --emulate`: both drives enabled at 0.37 s, and
+  // none lost or stopped after.
+  EXPECT_EQ(summary_number(summary, "can_drives"), 2.0) << summary;
+  EXPECT_EQ(summary_number(summary, "can_enabled_after_s"), 0.37);
+  EXPECT_EQ(summary_number(summary, "can_safety_stops"), 0.0);
+  EXPECT_EQ(summary_number(summary, "can_heartbeats_lost"), 0.0);
+  EXPECT_GT(summary_number(summary, "distance_m"), 1.0);  // the wheels the master turns move it
+  std::string error;
+  const auto header = talus::platform::read_run_header(dir + "/run.tlog", error);
+  ASSERT_TRUE(header) << error;
+  EXPECT_NE(header->stream_table.find("=input can/rx can_control"), std::string::npos);
+  EXPECT_NE(header->stream_table.find("=output can/tx can_control"), std::string::npos);
+  // A legged robot has no CAN drives: its body velocity goes out as a datagram.
+  const std::string spot = fresh_dir("sim-can-spot");
+  ASSERT_EQ(record_sim(spot, "rough", "spot", 0, 1.0, false), 0);
+  EXPECT_EQ(read_text(spot + "/summary.json").find("can_drives"), std::string::npos);
+}
+
 TEST(SimScenario, DustEchoesAreDroppedAtIngestAndNothingElseIs) {
   const std::string dir = fresh_dir("sim-dust");
   ASSERT_EQ(record_sim(dir, std::string(TALUS_SOURCE_DIR) + "/tests/worlds/dust_cloud.yaml", "husky", 0, 3.0, false), 0);
   const std::string summary = read_text(dir + "/summary.json");
   // The simulated lidar returned dust (at intensity 3) on thousands of beams; the ingest
-  // dropped exactly those, below the Husky's min_intensity of 5, and no surface's echo.
-  EXPECT_GT(summary_number(summary, "lidar_dust_returns"), 10'000.0) << summary;
-  EXPECT_EQ(summary_number(summary, "lidar_dim_returns_dropped"), summary_number(summary, "lidar_dust_returns"));
+  // dropped those, below the Husky's min_intensity of 5, and no surface's echo. The run
+  // ends on a 10 ms control tick after the lidar task's last 20 ms poll: the dust of the
+  // packets cast in between is never ingested, at most 20 ms of the 3 s.
+  const double dust = summary_number(summary, "lidar_dust_returns");
+  const double dropped = summary_number(summary, "lidar_dim_returns_dropped");
+  EXPECT_GT(dust, 10'000.0) << summary;
+  EXPECT_LE(dropped, dust);
+  EXPECT_LE(dust - dropped, dust * 0.02 / 3.0 * 1.5) << summary;
 }
 
 TEST(SimScenario, UnknownWorldNameListsTheBuiltInOnes) {
