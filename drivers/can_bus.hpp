@@ -45,6 +45,9 @@ class CanBus {
   virtual CanBusCounters counters() const noexcept = 0;
   // The spec it was opened from ("slcan-tcp:127.0.0.1:5000"), for messages.
   virtual std::string_view name() const noexcept = 0;
+  // Asks the controller to leave bus-off now; false when this transport cannot or the
+  // request was refused (the controller then restarts on its own, or not at all).
+  virtual bool request_restart() noexcept { return false; }
 };
 
 }  // namespace talus::drivers

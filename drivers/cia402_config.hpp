@@ -39,6 +39,10 @@ struct MasterConfig {
   std::uint32_t fault_resets = 3;  // fault-reset edges, one per enable timeout, before an NMT reset
   std::uint32_t node_resets = 1;   // NMT reset node (some drives need it to leave a fault)
   std::int64_t stable_enabled_ns = 5'000'000'000;  // enabled this long: the retries count afresh
+  // Bus-off: ask the transport to restart the controller after this long, then after
+  // twice as long each time, at most bus_off_restarts times (0: leave it to the transport).
+  std::int64_t bus_off_restart_ns = 100'000'000;
+  std::uint32_t bus_off_restarts = 5;
   std::vector<DriveConfig> drives;
 };
 

@@ -60,10 +60,20 @@ void Cia402Master::receive_all(std::int64_t now_ns) noexcept {
 
 void Cia402Master::watch_bus(std::int64_t now_ns) noexcept {
   const CanBusState state = bus_.state();
-  if (state == bus_state_) return;
-  if (state == CanBusState::kBusOff) events_.push(DriveEvent{now_ns, kWholeBus, DriveEventKind::kBusOff, {}, 0});
-  if (bus_state_ == CanBusState::kBusOff) events_.push(DriveEvent{now_ns, kWholeBus, DriveEventKind::kBusRecovered, {}, 0});
-  bus_state_ = state;
+  if (state != bus_state_) {
+    if (state == CanBusState::kBusOff) {
+      events_.push(DriveEvent{now_ns, kWholeBus, DriveEventKind::kBusOff, {}, 0});
+      next_restart_ns_ = now_ns + config_.bus_off_restart_ns;
+      restarts_asked_ = 0;
+    }
+    if (bus_state_ == CanBusState::kBusOff) events_.push(DriveEvent{now_ns, kWholeBus, DriveEventKind::kBusRecovered, {}, 0});
+    bus_state_ = state;
+  }
+  if (bus_state_ != CanBusState::kBusOff || restarts_asked_ >= config_.bus_off_restarts || now_ns < next_restart_ns_) return;
+  ++restarts_asked_;
+  const bool asked = bus_.request_restart();
+  events_.push(DriveEvent{now_ns, kWholeBus, asked ? DriveEventKind::kBusRestart : DriveEventKind::kBusRestartRefused, {}, restarts_asked_});
+  next_restart_ns_ = now_ns + (config_.bus_off_restart_ns << restarts_asked_);
 }
 
 std::uint32_t Cia402Master::judge_safety(std::int64_t now_ns, bool deadline_missed) noexcept {

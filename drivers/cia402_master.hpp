@@ -3,7 +3,8 @@
 // each), SYNC at the control rate, Talus's own heartbeat for the drives' consumers, and
 // the safety rule of issue 5: a drive not enabled (heartbeat lost, fault, booting,
 // failed), the bus off, or a missed control deadline puts zero velocity on every drive
-// in the same period it is seen, and raises an event.
+// in the same period it is seen, and raises an event. A bus that stays off is asked to
+// restart, with a doubling back-off and a bounded number of tries.
 //
 // Each step(), on the caller's clock: take every received frame, advance each drive,
 // decide the safety stop, send RPDO 1 to every drive (controlword, target velocity),
@@ -67,6 +68,8 @@ class Cia402Master {
   std::uint32_t stop_reasons_ = 0;
   bool ever_all_enabled_ = false;  // stops are events only once the robot could drive
   std::int64_t next_heartbeat_ns_ = 0;
+  std::int64_t next_restart_ns_ = 0;  // while bus-off: when to ask for a restart
+  std::uint32_t restarts_asked_ = 0;
   MasterCounters counters_;
 };
 

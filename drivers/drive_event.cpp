@@ -30,6 +30,8 @@ std::string_view to_string(DriveEventKind kind) noexcept {
     case DriveEventKind::kFailed: return "failed";
     case DriveEventKind::kBusOff: return "bus-off";
     case DriveEventKind::kBusRecovered: return "bus recovered";
+    case DriveEventKind::kBusRestart: return "bus restart requested";
+    case DriveEventKind::kBusRestartRefused: return "bus restart refused";
     case DriveEventKind::kDeadlineMiss: return "deadline miss";
     case DriveEventKind::kSafetyStop: return "safety stop";
     case DriveEventKind::kSafetyStopCleared: return "safety stop cleared";
@@ -74,6 +76,8 @@ std::string describe(const DriveEvent& event) {
       line += canopen::to_string(static_cast<canopen::NmtState>(event.detail));
       break;
     case DriveEventKind::kResetSent:
+    case DriveEventKind::kBusRestart:
+    case DriveEventKind::kBusRestartRefused:
     case DriveEventKind::kEnableRefused:
     case DriveEventKind::kFaultReset:
       std::snprintf(buffer, sizeof buffer, " (attempt %u)", event.detail);

@@ -35,6 +35,8 @@ enum class DriveEventKind : std::uint8_t {
   kFailed,          // given up: the drive stays stopped until the master restarts
   kBusOff,          // the controller went bus-off (whole bus)
   kBusRecovered,    // it is error-active or passive again
+  kBusRestart,      // the master asked the transport to restart the controller (detail: attempt)
+  kBusRestartRefused,  // the transport could not (detail: attempt)
   kDeadlineMiss,    // the control task missed its deadline
   kSafetyStop,      // zero velocity commanded on every drive (detail: SafetyReason bits)
   kSafetyStopCleared,

@@ -1,12 +1,17 @@
 #include "drivers/socketcan_bus.hpp"
 
+#include "drivers/can_restart_request.hpp"
+
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
+#include <linux/netlink.h>
 #include <net/if.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
+
+#include <array>
 
 #include <cerrno>
 #include <cstring>
@@ -85,10 +90,33 @@ std::unique_ptr<SocketCanBus> SocketCanBus::open(const std::string& interface, c
     error = name + ": cannot bind: " + std::strerror(errno);
     return nullptr;
   }
+  bus->ifindex_ = request.ifr_ifindex;
+  bus->netlink_fd_ = socket(AF_NETLINK, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, NETLINK_ROUTE);
   return bus;
 }
 
-SocketCanBus::~SocketCanBus() { ::close(fd_); }
+SocketCanBus::~SocketCanBus() {
+  ::close(fd_);
+  if (netlink_fd_ >= 0) ::close(netlink_fd_);
+}
+
+// The kernel handles a route request within send(), so its acknowledgement is waiting
+// when send() returns.
+bool SocketCanBus::request_restart() noexcept {
+  std::array<std::byte, kCanRestartRequestBytes> request{};
+  const std::size_t n = build_can_restart_request(ifindex_, ++netlink_sequence_, request);
+  if (netlink_fd_ < 0 || ::send(netlink_fd_, request.data(), n, 0) != static_cast<ssize_t>(n)) {
+    ++counters_.transport_errors;
+    return false;
+  }
+  std::array<std::byte, 256> answer{};
+  const ssize_t got = recv(netlink_fd_, answer.data(), answer.size(), MSG_DONTWAIT);
+  if (got <= 0 || parse_netlink_ack({answer.data(), static_cast<std::size_t>(got)}) != 0) {
+    ++counters_.transport_errors;
+    return false;
+  }
+  return true;
+}
 
 CanSendResult SocketCanBus::send(const CanFrame& frame) noexcept {
   if (!frame.valid()) {

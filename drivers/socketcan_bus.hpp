@@ -4,9 +4,10 @@
 //
 // Error frames (CAN_RAW_ERR_FILTER) say when the controller goes error-warning,
 // error-passive or bus-off and when it was restarted; state() follows them and the health
-// monitor reads it. The restart itself is the kernel's, as configured on the interface
-// (`ip link set can0 type can restart-ms 100`): Talus commands zero velocity on bus-off
-// and reports each restart.
+// monitor reads it. A restart comes from the kernel as configured on the interface
+// (`ip link set can0 type can restart-ms 100`), or sooner when the master asks for one
+// (request_restart(): the rtnetlink request `ip link set can0 type can restart` makes,
+// honoured for a process with CAP_NET_ADMIN).
 //
 // A full transmit queue (ENOBUFS, or EAGAIN on the non-blocking socket) is back-pressure:
 // the frame is dropped and counted, never queued behind newer ones.
@@ -56,12 +57,16 @@ class SocketCanBus final : public CanBus {
   CanBusState state() const noexcept override { return state_; }
   CanBusCounters counters() const noexcept override { return counters_; }
   std::string_view name() const noexcept override { return name_; }
+  bool request_restart() noexcept override;
   int fd() const noexcept { return fd_; }
 
  private:
   SocketCanBus(int fd, std::string name) : fd_(fd), name_(std::move(name)) {}
 
   int fd_;
+  int ifindex_ = 0;
+  int netlink_fd_ = -1;  // opened with the bus: a restart request allocates nothing
+  std::uint32_t netlink_sequence_ = 0;
   std::string name_;
   CanBusState state_ = CanBusState::kErrorActive;
   CanBusCounters counters_;

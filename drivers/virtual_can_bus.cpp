@@ -82,6 +82,14 @@ CanBusState VirtualCanBus::state() const noexcept {
   return bus_.state;
 }
 
+bool VirtualCanBus::request_restart() noexcept {
+  const std::lock_guard guard(bus_.lock);
+  if (bus_.state != CanBusState::kBusOff) return false;
+  bus_.state = CanBusState::kErrorActive;
+  ++counters_.restarts;
+  return true;
+}
+
 CanBusCounters VirtualCanBus::counters() const noexcept {
   const std::lock_guard guard(bus_.lock);
   return counters_;

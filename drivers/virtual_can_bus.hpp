@@ -7,7 +7,8 @@
 //
 // Receive time is the network's, set by its owner (the simulated platform sets it each
 // tick); nothing here reads a clock. A bus can be put in bus-off (fault injection):
-// nothing is delivered, and send() fails.
+// nothing is delivered, and send() fails, until an endpoint's request_restart() takes it
+// back to error-active (a transient fault; a persistent one is injected again).
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -64,6 +65,7 @@ class VirtualCanBus final : public CanBus {
   CanBusState state() const noexcept override;
   CanBusCounters counters() const noexcept override;
   std::string_view name() const noexcept override { return name_; }
+  bool request_restart() noexcept override;
 
  private:
   friend class VirtualCanNetwork;

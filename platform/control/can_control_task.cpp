@@ -38,6 +38,8 @@ CanControlTask::CanControlTask(rt::Journal& journal, const RobotConfig& robot, s
       odometry_(kinematics_),
       output_(journal, "can_control", "can_control") {
   if (!robot.can) return;
+  const bool live = received != nullptr;
+  missed_ = std::make_unique<rt::InputPort>(journal, "deadline_misses", "can_control", 64, live ? &misses_ : nullptr);
   bus_ = std::make_unique<JournaledCanBus>(journal, "can_control", received, transmit, kFramesPerPoll);
   master_ = std::make_unique<drivers::cia402::Cia402Master>(*bus_, master_config(robot, period_ns));
   wheel_radps_.resize(master_->drive_count());
@@ -50,6 +52,9 @@ void CanControlTask::step(const rt::TaskContext& context) {
     output_.publish(context, state);
     return;
   }
+  bool deadline_missed = false;
+  for (rt::PacketBatch batch = missed_->poll(context); batch.next();) deadline_missed = true;
+  counters_.deadline_misses += deadline_missed;
   bus_->poll(context);
   if (!started_) {
     started_ = true;
@@ -60,7 +65,7 @@ void CanControlTask::step(const rt::TaskContext& context) {
   command_.read(context, wanted);
   const BodyTwist twist = limiter_.step({wanted.speed_mps, wanted.lateral_mps, wanted.yaw_rate_radps}, period_s_);
   kinematics_.drive_speeds(kinematics_.inverse(twist), robot_.can->roles, wheel_radps_);
-  master_->step(context.time_ns, wheel_radps_, false);
+  master_->step(context.time_ns, wheel_radps_, deadline_missed);
 
   DriveSetpoints measured;
   for (std::size_t i = 0; i < master_->drive_count(); ++i) {

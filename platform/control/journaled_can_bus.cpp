@@ -39,6 +39,12 @@ drivers::CanSendResult JournaledCanBus::send(const CanFrame& frame) noexcept {
   return drivers::CanSendResult::kSent;
 }
 
+bool JournaledCanBus::request_restart() noexcept {
+  const std::byte request[1] = {std::byte{1}};
+  transmit_.emit(context_, request);
+  return true;
+}
+
 bool JournaledCanBus::receive(CanFrame& frame) noexcept {
   if (next_ == count_) return false;
   frame = frames_[next_++];
@@ -68,7 +74,11 @@ std::size_t CanBusSource::pop(const rt::TaskContext& context, std::span<std::byt
 }
 
 void CanBusSink::send(const rt::TaskContext&, std::span<const std::byte> bytes) {
-  if (const auto frame = drivers::decode_can_frame_record(bytes)) bus_.send(*frame);
+  if (bytes.size() == 1) {
+    bus_.request_restart();
+  } else if (const auto frame = drivers::decode_can_frame_record(bytes)) {
+    bus_.send(*frame);
+  }
 }
 
 }  // namespace talus::platform

@@ -32,6 +32,9 @@ class JournaledCanBus final : public drivers::CanBus {
   drivers::CanBusState state() const noexcept override { return state_; }
   drivers::CanBusCounters counters() const noexcept override { return counters_; }
   std::string_view name() const noexcept override { return "journal"; }
+  // Passed on to the live bus as a one-byte record on the transmit stream; whether the
+  // transport could restart shows in the bus state the next polls bring.
+  bool request_restart() noexcept override;
 
  private:
   rt::InputPort received_;
@@ -44,7 +47,8 @@ class JournaledCanBus final : public drivers::CanBus {
 };
 
 // A live bus's received frames for an input port: first the bus state (one byte), then
-// each frame (drivers/can_frame_record.hpp).
+// each frame (drivers/can_frame_record.hpp). On the transmit side a one-byte record is a
+// restart request.
 class CanBusSource final : public rt::LiveSource {
  public:
   // `hold_later_frames`: keep a frame received after the polling tick for the next poll.

@@ -132,6 +132,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                      {"can_control", can_control_.get()},
                                                      {rt::HealthTask::kName, health_.get()}}));
   health_->attach(*executive_);
+  can_control_->attach(*executive_, *schedule_.find_task("can_control"));
 }
 
 SimApp::~SimApp() { stop_devices(); }

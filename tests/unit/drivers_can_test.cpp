@@ -18,11 +18,13 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "drivers/can_bus_spec.hpp"
+#include "drivers/can_restart_request.hpp"
 #include "drivers/slcan_bus.hpp"
 #include "drivers/slcan_codec.hpp"
 #include "drivers/socketcan_bus.hpp"
@@ -484,6 +486,31 @@ TEST(CanBusSpec, ParsesEachFormAndSaysWhatIsWrong) {
   Pty pty;
   EXPECT_FALSE(open_can_bus(*parse_can_bus_spec("slcan:" + pty.slave_path, error), options, error));
   EXPECT_NE(error.find("no bit rate 300000"), std::string::npos) << error;
+}
+
+// The request `ip link set IF type can restart` sends (iproute2's attribute order), byte
+// for byte: nlmsghdr (56 bytes, RTM_NEWLINK, request + ack, sequence 42), ifinfomsg for
+// interface 7, IFLA_LINKINFO { IFLA_INFO_KIND "can", IFLA_INFO_DATA { IFLA_CAN_RESTART 1 } }.
+TEST(SocketCanRestart, TheRtnetlinkRequestIsWhatIproute2Sends) {
+  std::array<std::byte, kCanRestartRequestBytes> request{};
+  ASSERT_EQ(build_can_restart_request(7, 42, request), 56u);
+  const std::array<unsigned, 56> expected = {
+      0x38, 0, 0, 0, 0x10, 0, 0x05, 0, 0x2a, 0, 0, 0, 0, 0, 0, 0,  // nlmsghdr
+      0, 0, 0, 0, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,              // ifinfomsg
+      0x18, 0, 0x12, 0,                                            // IFLA_LINKINFO
+      0x08, 0, 0x01, 0, 'c', 'a', 'n', 0,                          // IFLA_INFO_KIND
+      0x0c, 0, 0x02, 0,                                            // IFLA_INFO_DATA
+      0x08, 0, 0x07, 0, 1, 0, 0, 0};                               // IFLA_CAN_RESTART
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(std::to_integer<unsigned>(request[i]), expected[i]) << i;
+  // The kernel's answer: NLMSG_ERROR carrying 0 (done) or -errno (-EPERM without CAP_NET_ADMIN).
+  std::array<std::byte, 36> answer{};
+  answer[0] = std::byte{36};
+  answer[4] = std::byte{2};  // NLMSG_ERROR
+  const int eperm = -1;
+  std::memcpy(answer.data() + 16, &eperm, sizeof eperm);
+  EXPECT_EQ(parse_netlink_ack(answer), -1);
+  answer[4] = std::byte{3};  // NLMSG_DONE: not an acknowledgement
+  EXPECT_EQ(parse_netlink_ack(answer), 1);
 }
 
 }  // namespace

@@ -510,7 +510,9 @@ TEST(Cia402Master, AMissedDeadlineZeroesThatPeriodOnly) {
 }
 
 TEST(Cia402Master, BusOffStopsEverythingAndTheDrivesComeBackAfterIt) {
-  DriveBench bench;
+  MasterConfig config = two_drives();
+  config.bus_off_restarts = 0;  // the bus comes back by itself here
+  DriveBench bench(config);
   bench.run_for(1'000'000'000);
   bench.network.set_state("can", CanBusState::kBusOff);
   bench.tick({2.0, 2.0});
@@ -522,6 +524,38 @@ TEST(Cia402Master, BusOffStopsEverythingAndTheDrivesComeBackAfterIt) {
   EXPECT_EQ(bench.count(K::kBusOff, kWholeBus), 1u);
   EXPECT_EQ(bench.count(K::kBusRecovered, kWholeBus), 1u);
   EXPECT_EQ(bench.count(K::kHeartbeatLost, 0), 1u);
+  EXPECT_TRUE(bench.master->all_enabled());
+  EXPECT_EQ(bench.rpdo_target(1), 191);
+}
+
+TEST(Cia402Master, ABusThatStaysOffIsAskedToRestartWithBackOffThenLeftAlone) {
+  DriveBench bench;
+  bench.run_for(1'000'000'000);
+  const std::int64_t off_ns = bench.now_ns;
+  // A persistent fault: the bus falls off again after every restart.
+  for (int i = 0; i < 500; ++i) {
+    bench.network.set_state("can", CanBusState::kBusOff);
+    bench.tick({2.0, 2.0});
+  }
+  using K = DriveEventKind;
+  std::vector<std::int64_t> asked;
+  for (const DriveEvent& event : bench.events) {
+    if (event.kind == K::kBusRestart) asked.push_back(event.time_ns - off_ns);
+  }
+  // 100 ms, then 200, 400, 800 and 1600 ms more: five tries, none after.
+  EXPECT_EQ(asked, (std::vector<std::int64_t>{100'000'000, 300'000'000, 700'000'000, 1'500'000'000, 3'100'000'000}));
+  EXPECT_EQ(bench.master->stop_reasons() & safety_reason::kBusOff, safety_reason::kBusOff);
+}
+
+TEST(Cia402Master, ATransientBusOffIsRestartedAndDrivingResumes) {
+  DriveBench bench;
+  bench.run_for(1'000'000'000);
+  const std::int64_t off_ns = bench.now_ns;
+  bench.network.set_state("can", CanBusState::kBusOff);
+  bench.run_for(1'000'000'000, {2.0, 2.0});
+  using K = DriveEventKind;
+  EXPECT_EQ(bench.first(K::kBusRestart, kWholeBus) - off_ns, 100'000'000);
+  EXPECT_EQ(bench.first(K::kBusRecovered, kWholeBus) - off_ns, 110'000'000);  // seen the period after
   EXPECT_TRUE(bench.master->all_enabled());
   EXPECT_EQ(bench.rpdo_target(1), 191);
 }

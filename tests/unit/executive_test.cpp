@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "platform/config/schedule_config.hpp"
+#include "rt/deadline_miss_source.hpp"
 #include "rt/executive.hpp"
 #include "rt/let_channel.hpp"
 #include "rt/monotonic_clock.hpp"
@@ -164,6 +165,14 @@ TEST(Executive, RealTimeAccountsSlipsOverrunsAndDeadlineMisses) {
   EXPECT_GE(a.slips.load(), 19u);  // the last slow instance has no successor to delay
   EXPECT_EQ(a.execution.count(), 100u);
   EXPECT_GE(a.execution.max_ns(), 3'000'000);
+  // The task's own misses as an input (the CAN control task's): the count once, when it
+  // has grown, then nothing until it grows again.
+  talus::rt::DeadlineMissSource misses;
+  misses.attach(executive, 0);
+  std::uint64_t reported = 0;
+  EXPECT_EQ(misses.pop({}, std::as_writable_bytes(std::span(&reported, 1))), 8u);
+  EXPECT_EQ(reported, a.deadline_misses.load());
+  EXPECT_EQ(misses.pop({}, std::as_writable_bytes(std::span(&reported, 1))), 0u);
 }
 
 }  // namespace
