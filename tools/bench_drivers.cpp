@@ -1,5 +1,6 @@
 // Google Benchmark for the lidar ingest path on the real VLP-16 capture: packet decode,
-// decode plus scan assembly (with and without de-skew), and pcap reading.
+// decode plus scan assembly (with and without de-skew), and pcap reading; and one period
+// of the CiA 402 master over the virtual bus.
 // Data: $TALUS_DATA_DIR/lidar/vlp16.pcap (default ../shared/data).
 #include <benchmark/benchmark.h>
 
@@ -7,10 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "drivers/cia402_drive_emulator.hpp"
+#include "drivers/cia402_master.hpp"
 #include "drivers/mapped_file.hpp"
 #include "drivers/pcap_reader.hpp"
 #include "drivers/scan_assembler.hpp"
 #include "drivers/velodyne_decoder.hpp"
+#include "drivers/virtual_can_bus.hpp"
 
 namespace {
 
@@ -114,6 +118,46 @@ void BM_ReadPcap(benchmark::State& state) {
   state.SetLabel("items = records");
 }
 BENCHMARK(BM_ReadPcap);
+
+// One 10 ms control period with N drives enabled and driving: the master's step (every
+// received TPDO and heartbeat, the safety rule, N RPDOs, SYNC) — what the can_control
+// task's budget pays for — together with the emulated drives' answer, so an upper bound
+// on the master's share (pausing the timer around the emulators costs more than they do).
+void BM_Cia402MasterPeriod(benchmark::State& state) {
+  const auto drives = static_cast<std::size_t>(state.range(0));
+  VirtualCanNetwork network;
+  auto master_bus = network.attach("can"), rack = network.attach("can");
+  cia402::MasterConfig config;
+  std::vector<cia402::Cia402DriveEmulator> emulated;
+  for (std::size_t i = 0; i < drives; ++i) {
+    cia402::DriveConfig drive;
+    drive.name = "drive";
+    drive.node = static_cast<canopen::NodeId>(i + 1);
+    config.drives.push_back(drive);
+    cia402::DriveEmulatorConfig e;
+    e.node = drive.node;
+    emulated.emplace_back(e);
+  }
+  cia402::Cia402Master master(*master_bus, config);
+  const std::vector<double> wheels(drives, 2.0);
+  std::int64_t now_ns = 0;
+  const auto period = [&] {
+    network.set_time_ns(now_ns);
+    cia402::serve_drives(*rack, emulated, now_ns);
+    master.step(now_ns, wheels, false);
+    cia402::DriveEvent event;
+    while (master.pop_event(event)) {
+    }
+    now_ns += 10'000'000;
+  };
+  for (auto& drive : emulated) drive.power_on(0);
+  master.start(0);
+  for (int i = 0; i < 100; ++i) period();  // booted, configured, enabled
+  if (!master.all_enabled()) state.SkipWithError("the drives did not come up");
+  for (auto _ : state) period();
+  state.SetLabel("per period, master and drives");
+}
+BENCHMARK(BM_Cia402MasterPeriod)->Arg(1)->Arg(2)->Arg(4)->Arg(8);
 
 }  // namespace
 
