@@ -67,7 +67,7 @@ int parse_netlink_ack(std::span<const std::byte> bytes) noexcept {
   if (header.nlmsg_type != NLMSG_ERROR) return 1;
   nlmsgerr answer{};
   std::memcpy(&answer, bytes.data() + NLMSG_HDRLEN, sizeof answer);
-  return answer.error;
+  return answer.error <= 0 ? answer.error : 1;  // the kernel sends 0 or -errno
 }
 
 }  // namespace talus::drivers

@@ -14,7 +14,7 @@ inline constexpr std::size_t kCanRestartRequestBytes = 56;
 // The request's bytes into `out` (at least kCanRestartRequestBytes); its length.
 std::size_t build_can_restart_request(int ifindex, std::uint32_t sequence, std::span<std::byte> out) noexcept;
 // The kernel's answer to it: 0 when done, else the negative errno it carries; 1 when
-// `bytes` is not a netlink acknowledgement.
+// `bytes` is not a netlink acknowledgement (or carries a positive error, which none does).
 int parse_netlink_ack(std::span<const std::byte> bytes) noexcept;
 
 }  // namespace talus::drivers
