@@ -371,6 +371,7 @@ void Cia402DriveEmulator::on_sync(CanBus& bus) noexcept {
 }
 
 void Cia402DriveEmulator::send_tpdo(CanBus& bus, Slot cob_id) noexcept {
+  if (tpdo_silent_) return;
   CanFrame frame;
   frame.id = values_[cob_id] & kCanStandardIdMax;
   std::size_t offset = 0;

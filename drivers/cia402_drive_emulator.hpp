@@ -5,7 +5,8 @@
 // dynamic mapping and CiA 301's rules for changing it, SYNC, heartbeat producer and
 // consumer with the abort-connection option (0x6007), EMCY, the power state machine, and
 // a first-order motor. Faults are injected: a fault with its error code (optionally one
-// only an NMT reset node clears), heartbeat silence, refusal to enable, bus silence.
+// only an NMT reset node clears), heartbeat silence, TPDO silence, refusal to enable, bus
+// silence.
 //
 // It runs on the caller's clock: frames in through on_frame(), time through update().
 // Allocation-free after construction. Its limits, stated where a real drive would do
@@ -50,6 +51,8 @@ class Cia402DriveEmulator {
   void inject_fault(std::uint16_t error_code, bool needs_node_reset = false) noexcept;
   void set_heartbeat_silent(bool silent) noexcept { heartbeat_silent_ = silent; }
   void set_refuse_enable(bool refuse) noexcept { refuse_enable_ = refuse; }
+  // Keeps its heartbeat but sends no TPDO: a PDO configuration lost.
+  void set_tpdo_silent(bool silent) noexcept { tpdo_silent_ = silent; }
   // Neither hears nor sends: a cut cable. Its own timers keep running.
   void set_bus_silent(bool silent) noexcept { bus_silent_ = silent; }
 
@@ -113,7 +116,7 @@ class Cia402DriveEmulator {
   std::int64_t master_heartbeat_ns_ = 0;
   double velocity_ = 0, position_ = 0;
 
-  bool heartbeat_silent_ = false, refuse_enable_ = false, bus_silent_ = false;
+  bool heartbeat_silent_ = false, refuse_enable_ = false, bus_silent_ = false, tpdo_silent_ = false;
   bool fault_needs_node_reset_ = false;
   std::array<std::uint16_t, 4> pending_emergencies_{};  // EMCYs the next update() sends
   std::size_t emergency_count_ = 0;

@@ -1,5 +1,7 @@
 #include "drivers/cia402_drive_link.hpp"
 
+#include <algorithm>
+
 #include "drivers/byte_order.hpp"
 
 namespace talus::drivers::cia402 {
@@ -268,6 +270,21 @@ void DriveLink::update(CanBus& bus, std::int64_t now_ns) noexcept {
     enter(LinkPhase::kLost, now_ns, 0);
     return;
   }
+  const bool pdo_phase = phase_ == LinkPhase::kEnabling || phase_ == LinkPhase::kEnabled || phase_ == LinkPhase::kRecovering;
+  const std::int64_t feedback_since_ns = std::max(feedback_.velocity_time_ns, phase_since_ns_);
+  if (pdo_phase && now_ns - feedback_since_ns > std::int64_t{drive_.heartbeat_timeout_ms} * 1'000'000) {
+    // Alive but silent where it matters: its PDO configuration is gone (or never took).
+    ++boot_attempts_;
+    emit(DriveEventKind::kFeedbackStale, now_ns, boot_attempts_);
+    if (boot_attempts_ > master_.boot_attempts) {  // the boot and each reconfiguration count
+      fail(now_ns);
+      return;
+    }
+    zero_owed_ = true;  // the drive may still be enabled at its last setpoint
+    begin_configuration(now_ns);
+    heartbeat_monitored_ = true;
+    return;
+  }
   switch (phase_) {
     case LinkPhase::kAwaitingBoot:
     case LinkPhase::kStarting:
@@ -309,7 +326,7 @@ void DriveLink::update(CanBus& bus, std::int64_t now_ns) noexcept {
         }
       } else if (now_ns >= deadline_ns_) {
         // Enabled long enough: the next incident gets every retry again.
-        fault_resets_ = node_resets_ = 0;
+        fault_resets_ = node_resets_ = boot_attempts_ = 0;
       }
       return;
     case LinkPhase::kRecovering:
@@ -392,8 +409,13 @@ void DriveLink::send_rpdo(CanBus& bus, std::int32_t target) noexcept {
       break;
     case LinkPhase::kLost: break;  // as before, at zero: the drive may still be listening
     case LinkPhase::kFailed: command = controlword::kDisableVoltage; break;
-    case LinkPhase::kAwaitingBoot:
     case LinkPhase::kConfiguring:
+      if (zero_owed_) {  // once, before its RPDO is remapped
+        zero_owed_ = false;
+        send_rpdo_frame(bus, controlword_, 0);
+      }
+      return;
+    case LinkPhase::kAwaitingBoot:
     case LinkPhase::kStarting: return;  // pre-operational: its PDOs are being mapped
   }
   send_rpdo_frame(bus, command, phase_ == LinkPhase::kEnabled ? target : 0);

@@ -10,9 +10,10 @@
 //   operational→ enabling ─statusword "operation enabled"→ enabled
 //   enabled ─fault→ recovering ─fault cleared→ enabling;  any monitored phase ─heartbeat
 //   timeout→ lost ─heartbeat→ (boot-up: configuring, pre-operational: starting,
-//   operational: enabling). Failed is final until restart(): no boot-up after every
-//   attempt, a refused SDO, a wrong device or mode, enabling refused every attempt, a
-//   fault that neither resets nor NMT resets cleared.
+//   operational: enabling); enabling, enabled or recovering ─heartbeats but no TPDO
+//   within the heartbeat timeout→ configuring again. Failed is final until restart(): no boot-up after every
+//   attempt (stale feedback counts as one), a refused SDO, a wrong device or mode,
+//   enabling refused every attempt, a fault that neither resets nor NMT resets cleared.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -112,6 +113,7 @@ class DriveLink {
   std::uint32_t boot_attempts_ = 0, enable_attempts_ = 0, fault_resets_ = 0, node_resets_ = 0;
   bool start_owed_ = false, node_reset_owed_ = false;  // NMT commands the next update() sends
   bool power_cycle_owed_ = false;  // the next RPDO disables voltage: a fresh enable attempt
+  bool zero_owed_ = false;         // one zero RPDO while reconfiguring an operational drive
 
   bool heartbeat_monitored_ = false;
   std::int64_t last_heartbeat_ns_ = 0;

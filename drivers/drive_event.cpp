@@ -27,6 +27,7 @@ std::string_view to_string(DriveEventKind kind) noexcept {
     case DriveEventKind::kNodeReset: return "node reset";
     case DriveEventKind::kHeartbeatLost: return "heartbeat lost";
     case DriveEventKind::kHeartbeatBack: return "heartbeat back";
+    case DriveEventKind::kFeedbackStale: return "feedback stale";
     case DriveEventKind::kFailed: return "failed";
     case DriveEventKind::kBusOff: return "bus-off";
     case DriveEventKind::kBusRecovered: return "bus recovered";
@@ -76,6 +77,7 @@ std::string describe(const DriveEvent& event) {
       line += canopen::to_string(static_cast<canopen::NmtState>(event.detail));
       break;
     case DriveEventKind::kResetSent:
+    case DriveEventKind::kFeedbackStale:
     case DriveEventKind::kBusRestart:
     case DriveEventKind::kBusRestartRefused:
     case DriveEventKind::kEnableRefused:

@@ -32,6 +32,7 @@ enum class DriveEventKind : std::uint8_t {
   kNodeReset,       // NMT reset node sent to leave a fault that resets did not clear
   kHeartbeatLost,   // no heartbeat within the drive's timeout
   kHeartbeatBack,   // a heartbeat after a loss (detail: NmtState)
+  kFeedbackStale,   // heartbeats, but no TPDO within the heartbeat timeout: reconfigured (detail: attempt)
   kFailed,          // given up: the drive stays stopped until the master restarts
   kBusOff,          // the controller went bus-off (whole bus)
   kBusRecovered,    // it is error-active or passive again

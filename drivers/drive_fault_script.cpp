@@ -9,11 +9,13 @@
 namespace talus::drivers::cia402 {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, DriveFaultAction>, 9> kActions{{
+constexpr std::array<std::pair<std::string_view, DriveFaultAction>, 11> kActions{{
     {"fault", DriveFaultAction::kFault},
     {"sticky-fault", DriveFaultAction::kStickyFault},
     {"heartbeat-silent", DriveFaultAction::kHeartbeatSilent},
     {"heartbeat-back", DriveFaultAction::kHeartbeatBack},
+    {"pdo-silent", DriveFaultAction::kPdoSilent},
+    {"pdo-back", DriveFaultAction::kPdoBack},
     {"refuse-enable", DriveFaultAction::kRefuseEnable},
     {"accept-enable", DriveFaultAction::kAcceptEnable},
     {"bus-silent", DriveFaultAction::kBusSilent},
@@ -83,8 +85,8 @@ std::optional<DriveFault> parse_one(std::string_view item, std::string& error) {
   const auto known = std::find_if(kActions.begin(), kActions.end(), [&](const auto& a) { return a.first == what; });
   if (known == kActions.end()) {
     error = "'" + std::string(item) + "': '" + std::string(what) +
-            "' is not fault, sticky-fault, heartbeat-silent, heartbeat-back, refuse-enable, accept-enable, "
-            "bus-silent, bus-back or power-cycle";
+            "' is not fault, sticky-fault, heartbeat-silent, heartbeat-back, pdo-silent, pdo-back, "
+            "refuse-enable, accept-enable, bus-silent, bus-back or power-cycle";
     return std::nullopt;
   }
   fault.action = known->second;
@@ -139,6 +141,8 @@ std::size_t DriveFaultScript::apply_due(std::int64_t now_ns, std::span<Cia402Dri
       case DriveFaultAction::kStickyFault: drive->inject_fault(fault.error_code, true); break;
       case DriveFaultAction::kHeartbeatSilent: drive->set_heartbeat_silent(true); break;
       case DriveFaultAction::kHeartbeatBack: drive->set_heartbeat_silent(false); break;
+      case DriveFaultAction::kPdoSilent: drive->set_tpdo_silent(true); break;
+      case DriveFaultAction::kPdoBack: drive->set_tpdo_silent(false); break;
       case DriveFaultAction::kRefuseEnable: drive->set_refuse_enable(true); break;
       case DriveFaultAction::kAcceptEnable: drive->set_refuse_enable(false); break;
       case DriveFaultAction::kBusSilent: drive->set_bus_silent(true); break;

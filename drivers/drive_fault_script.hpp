@@ -2,8 +2,8 @@
 // Faults for emulated drives at given times, as a bench technician or a test scripts
 // them: "5:2:fault=0x2310,8.5:1:heartbeat-silent,10:1:heartbeat-back" — seconds, node,
 // what (fault[=CODE], sticky-fault[=CODE] which only an NMT reset node clears,
-// heartbeat-silent, heartbeat-back, refuse-enable, accept-enable, bus-silent, bus-back,
-// power-cycle). Parsed at start-up; applied allocation-free as time passes.
+// heartbeat-silent, heartbeat-back, pdo-silent, pdo-back, refuse-enable, accept-enable,
+// bus-silent, bus-back, power-cycle). Parsed at start-up; applied allocation-free as time passes.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -18,7 +18,8 @@
 namespace talus::drivers::cia402 {
 
 enum class DriveFaultAction : std::uint8_t {
-  kFault, kStickyFault, kHeartbeatSilent, kHeartbeatBack, kRefuseEnable, kAcceptEnable, kBusSilent, kBusBack, kPowerCycle,
+  kFault, kStickyFault, kHeartbeatSilent, kHeartbeatBack, kPdoSilent, kPdoBack, kRefuseEnable, kAcceptEnable,
+  kBusSilent, kBusBack, kPowerCycle,
 };
 std::string_view to_string(DriveFaultAction action) noexcept;
 

@@ -452,6 +452,38 @@ TEST(Cia402Master, ALostHeartbeatStopsEveryDriveWithinOnePeriodOfItsTimeout) {
   EXPECT_NE(bench.rpdo_target(1).value_or(0), 0);
 }
 
+TEST(Cia402Master, ADriveThatStopsSendingTpdosIsZeroedAndReconfigured) {
+  DriveBench bench;
+  bench.run_for(1'000'000'000, {2.0, 2.0});
+  const std::int64_t silent_ns = bench.now_ns;
+  bench.drives[0].set_tpdo_silent(true);
+  std::int64_t stopped_ns = -1;
+  while (bench.now_ns < silent_ns + 300'000'000) {
+    bench.tick({2.0, 2.0});
+    if (stopped_ns < 0 && bench.master->stop_reasons() != 0) {
+      stopped_ns = bench.now_ns - kPeriodNs;
+      EXPECT_EQ(bench.rpdo_target(1), 0);  // the silent drive too, before its remapping
+      EXPECT_EQ(bench.rpdo_target(2), 0);
+    }
+  }
+  using K = DriveEventKind;
+  // The last TPDO came the period before the silence; stale once more than 150 ms have
+  // passed since it.
+  EXPECT_EQ(bench.first(K::kFeedbackStale, 0), stopped_ns);
+  EXPECT_EQ(stopped_ns - silent_ns, 150'000'000);
+  bench.drives[0].set_tpdo_silent(false);
+  bench.run_for(1'000'000'000, {2.0, 2.0});
+  EXPECT_EQ(bench.count(K::kFeedbackStale, 0), 1u);
+  EXPECT_EQ(bench.count(K::kConfigured, 0), 2u);
+  EXPECT_TRUE(bench.master->all_enabled());
+  // Silent for good: the boot and the reconfigurations share boot_attempts (3), so the
+  // third stale feedback gives up.
+  bench.drives[1].set_tpdo_silent(true);
+  bench.run_for(5'000'000'000, {2.0, 2.0});
+  EXPECT_EQ(bench.count(K::kFeedbackStale, 1), 3u);
+  EXPECT_EQ(bench.master->drive(1).phase(), LinkPhase::kFailed);
+}
+
 TEST(Cia402Master, ADriveThatWillNotEnableFailsAfterItsAttemptsAndTheOthersStayAtZero) {
   DriveBench bench;
   bench.drives[1].set_refuse_enable(true);
