@@ -53,4 +53,10 @@ inline void store_le_f32(std::byte* p, float v) noexcept {
   store_le32(p, std::bit_cast<std::uint32_t>(v));
 }
 
+inline void store_le_f64(std::byte* p, double v) noexcept {
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  store_le32(p, static_cast<std::uint32_t>(bits));
+  store_le32(p + 4, static_cast<std::uint32_t>(bits >> 32));
+}
+
 }  // namespace talus::drivers

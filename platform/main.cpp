@@ -3,6 +3,7 @@
 #include <string>
 
 #include "platform/bench/bench_can_command.hpp"
+#include "platform/bench/bench_legged_command.hpp"
 #include "platform/cli/command_line.hpp"
 #include "platform/cli/sessions.hpp"
 #include "platform/cli/subcommands.hpp"
@@ -26,6 +27,7 @@ const char* kUsage =
     "  replay    re-execute a recorded log under virtual time (--verify: bit for bit)\n"
     "  robot-info  what Talus derives from a URDF: footprint, clearance, contacts, mounts\n"
     "  bench-can   bring a robot's CiA 402 drives up on a bench, run a step profile\n"
+    "  bench-legged  send a legged robot's controller its body velocity over UDP\n"
     "\n"
     "  talus <command> --help    options of one command\n"
     "  talus --version           build identification\n"
@@ -150,6 +152,7 @@ int main(int argc, char** argv) {
   static constexpr talus::platform::cli::Subcommand kCommands[] = {
       {"demo", demo_command},       {"replay", replay_command}, {"robot-info", robot_info_command},
       {"sim", sim_command},         {"bench-can", talus::platform::bench::bench_can_command},
+      {"bench-legged", talus::platform::bench::bench_legged_command},
       {"--version", version_command},
   };
   return talus::platform::cli::run_subcommands("talus", kUsage, kCommands, argc, argv);

@@ -13,6 +13,7 @@
 #include "drivers/drive_fault_script.hpp"
 #include "drivers/virtual_can_bus.hpp"
 #include "platform/bench/can_bench.hpp"
+#include "platform/bench/profile_options.hpp"
 #include "platform/cli/command_line.hpp"
 #include "platform/config/named_config.hpp"
 #include "rt/monotonic_clock.hpp"
@@ -32,6 +33,18 @@ struct EmulatedDrives {
   drivers::cia402::DriveFaultScript faults{{}};
 };
 
+constexpr double kDefaultRateHz = 100;
+
+std::vector<cli::OptionSpec> options_for_bench_can() {
+  std::vector<cli::OptionSpec> specs = {
+      {"--config", "ROBOT", "built-in robot (config/robots/) or a robot YAML (required)"},
+      {"--bus", "SPEC", "socketcan:IF, slcan:PATH, slcan-tcp:HOST:PORT (default: the YAML's can.bus)"}};
+  for (auto& spec : profile_option_specs("control rate: SYNC and RPDOs", kDefaultRateHz)) specs.push_back(std::move(spec));
+  specs.push_back({"--emulate", "", "emulated drives on a virtual bus, in virtual time"});
+  specs.push_back({"--faults", "LIST", "with --emulate: scripted drive faults, e.g. 3:2:fault=0x2310"});
+  return specs;
+}
+
 }  // namespace
 
 int bench_can_command(int argc, char** argv) {
@@ -42,31 +55,18 @@ int bench_can_command(int argc, char** argv) {
                       "response, and stops safely (zero, then shutdown) at the end, on Ctrl-C or at the\n"
                       "first fault. The wheels turn: put the robot on blocks. Exit 1 if the bus cannot be\n"
                       "opened or a drive fails; the last line is a JSON summary.",
-                      {{"--config", "ROBOT", "built-in robot (config/robots/) or a robot YAML (required)"},
-                       {"--bus", "SPEC", "socketcan:IF, slcan:PATH, slcan-tcp:HOST:PORT (default: the YAML's can.bus)"},
-                       {"--profile", "steps", "run the velocity step profile"},
-                       {"--step-s", "S", "seconds at each level of the profile (default 2)"},
-                       {"--speed-fraction", "F", "the profile's speed, of the robot's top speed (default 0.3)"},
-                       {"--rate-hz", "HZ", "control rate: SYNC and RPDOs (default 100)"},
-                       {"--emulate", "", "emulated drives on a virtual bus, in virtual time"},
-                       {"--faults", "LIST", "with --emulate: scripted drive faults, e.g. 3:2:fault=0x2310"}});
+                      options_for_bench_can());
   if (!cl.parse(argc, argv)) return 0;
   const auto config = cl.value("--config");
   if (!config) throw UsageError("talus bench-can: --config ROBOT is required");
   const RobotConfig robot = load_robot_config(resolve_named_config("robots", *config, "--config"));
   if (!robot.can) throw UsageError("talus bench-can: robot '" + robot.name + "' has no can section: no CAN drives");
+  const ProfileOptions profile = read_profile_options(cl, "bench-can", kDefaultRateHz);
   BenchOptions options;
-  if (const auto profile = cl.value("--profile")) {
-    if (*profile != "steps") throw UsageError("talus bench-can: --profile takes 'steps'");
-    options.profile = true;
-  }
-  options.step_s = cl.number("--step-s").value_or(options.step_s);
-  options.speed_fraction = cl.number("--speed-fraction").value_or(options.speed_fraction);
-  const double rate_hz = cl.number("--rate-hz").value_or(100);
-  if (options.step_s <= 0 || options.speed_fraction <= 0 || options.speed_fraction > 1 || rate_hz < 1 || rate_hz > 1000) {
-    throw UsageError("talus bench-can: --step-s > 0, --speed-fraction in (0, 1], --rate-hz in [1, 1000]");
-  }
-  const auto period_ns = static_cast<std::int64_t>(1e9 / rate_hz);
+  options.profile = profile.profile;
+  options.step_s = profile.step_s;
+  options.speed_fraction = profile.speed_fraction;
+  const auto period_ns = static_cast<std::int64_t>(1e9 / profile.rate_hz);
   const bool emulate = cl.flag("--emulate");
   if (cl.value("--faults") && !emulate) throw UsageError("talus bench-can: --faults needs --emulate");
 

@@ -9,7 +9,6 @@ using drivers::cia402::DriveEvent;
 using drivers::cia402::DriveEventKind;
 
 constexpr double kHoldBeforeProfileS = 0.5;
-constexpr std::size_t kProfileSegments = 4;  // +v, 0, -v, 0
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
@@ -36,21 +35,11 @@ drivers::cia402::MasterConfig master_config(const RobotConfig& robot, std::int64
 
 CanBench::CanBench(drivers::CanBus& bus, const RobotConfig& robot, std::int64_t period_ns, BenchOptions options, std::FILE* out)
     : master_(bus, master_config(robot, period_ns)), robot_(robot), options_(options), out_(out), bus_name_(bus.name()),
-      wheels_(robot.can->master.drives.size(), 0.0), meters_(wheels_.size()), responses_(wheels_.size()) {
-  peak_radps_ = robot.wheel_radius_m > 0 ? options_.speed_fraction * robot.max_speed_mps / robot.wheel_radius_m : 0;
-}
+      profile_(robot.wheel_radius_m > 0 ? options.speed_fraction * robot.max_speed_mps / robot.wheel_radius_m : 0, options.step_s),
+      wheels_(robot.can->master.drives.size(), 0.0), meters_(wheels_.size()), responses_(wheels_.size()) {}
 
 std::string CanBench::drive_name(std::uint8_t drive) const {
   return drive == drivers::cia402::kWholeBus ? "bus" : robot_.can->master.drives[drive].name;
-}
-
-double CanBench::setpoint_at(double t_s) const noexcept {
-  const auto segment = static_cast<std::size_t>(t_s / options_.step_s);
-  switch (segment) {
-    case 0: return peak_radps_;
-    case 2: return -peak_radps_;
-    default: return 0;
-  }
 }
 
 void CanBench::interrupt() noexcept { interrupted_ = true; }
@@ -101,8 +90,8 @@ bool CanBench::step(std::int64_t now_ns) {
         phase_ = options_.profile ? Phase::kHolding : Phase::kStopping;
         phase_ns_ = now_ns;
         if (options_.profile) {
-          std::fprintf(out_, "           profile: %+.2f, 0, %+.2f, 0 rad/s at every wheel, %.1f s each\n", peak_radps_,
-                       -peak_radps_, options_.step_s);
+          std::fprintf(out_, "           profile: %+.2f, 0, %+.2f, 0 rad/s at every wheel, %.1f s each\n", profile_.peak(),
+                       -profile_.peak(), options_.step_s);
         }
       } else if (since_phase_s >= options_.bring_up_timeout_s) {
         std::string waiting;
@@ -120,21 +109,21 @@ bool CanBench::step(std::int64_t now_ns) {
         phase_ = Phase::kProfile;
         phase_ns_ = now_ns;
         segment_ = 0;
-        for (std::size_t i = 0; i < meters_.size(); ++i) meters_[i].begin(0, 0, setpoint_at(0), options_.step_s);
-        std::fill(wheels_.begin(), wheels_.end(), setpoint_at(0));
+        for (std::size_t i = 0; i < meters_.size(); ++i) meters_[i].begin(0, 0, profile_.at(0), options_.step_s);
+        std::fill(wheels_.begin(), wheels_.end(), profile_.at(0));
       }
       break;
     case Phase::kProfile: {
-      const auto segment = static_cast<std::size_t>(since_phase_s / options_.step_s);
+      const std::size_t segment = profile_.level(since_phase_s);
       if (segment != segment_) {
         finish_step(now_ns, since_phase_s);
         segment_ = segment;
-        if (segment_ == kProfileSegments) {
+        if (segment_ == StepProfile::kLevels) {
           stop(now_ns, "profile done", false);
           break;
         }
       }
-      std::fill(wheels_.begin(), wheels_.end(), setpoint_at(since_phase_s));
+      std::fill(wheels_.begin(), wheels_.end(), profile_.at(since_phase_s));
       break;
     }
     case Phase::kStopping:
@@ -162,7 +151,7 @@ bool CanBench::step(std::int64_t now_ns) {
 void CanBench::finish_step(std::int64_t now_ns, double profile_t_s) {
   for (std::size_t i = 0; i < meters_.size(); ++i) {
     responses_[i].push_back(meters_[i].result());
-    meters_[i].begin(profile_t_s, setpoint_at(profile_t_s - options_.step_s), setpoint_at(profile_t_s), options_.step_s);
+    meters_[i].begin(profile_t_s, profile_.at(profile_t_s - options_.step_s), profile_.at(profile_t_s), options_.step_s);
   }
   std::fprintf(out_, "%9.3f s  step %zu to %+.2f rad/s:", seconds(now_ns - start_ns_), segment_ + 1, responses_[0].back().to_radps);
   for (std::size_t i = 0; i < responses_.size(); ++i) {

@@ -13,6 +13,7 @@
 
 #include "drivers/can_bus.hpp"
 #include "drivers/cia402_master.hpp"
+#include "platform/bench/step_profile.hpp"
 #include "platform/bench/step_response.hpp"
 #include "platform/robot/robot_config.hpp"
 
@@ -48,7 +49,6 @@ class CanBench {
   void report_events(std::int64_t now_ns);
   void stop(std::int64_t now_ns, const std::string& reason, bool failure);
   void finish_step(std::int64_t now_ns, double profile_t_s);  // report the step that ends
-  double setpoint_at(double profile_t_s) const noexcept;
   std::string drive_name(std::uint8_t drive) const;
 
   drivers::cia402::Cia402Master master_;
@@ -61,7 +61,7 @@ class CanBench {
   std::string result_ = "ok", reason_;
   std::int64_t start_ns_ = 0, phase_ns_ = 0;
   double enabled_after_s_ = -1;
-  double peak_radps_ = 0;
+  StepProfile profile_;
   std::size_t segment_ = 0;
   std::vector<double> wheels_;
   std::vector<StepResponseMeter> meters_;

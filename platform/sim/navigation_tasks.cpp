@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "drivers/rigid_transform.hpp"
-#include "platform/sim/drive_command.hpp"
+#include "drivers/body_velocity_datagram.hpp"
 
 namespace talus::platform::sim {
 
@@ -160,7 +160,7 @@ void DriveTask::step(const rt::TaskContext& context) {
     state = {c.speed_mps, 0.0, c.yaw_rate_radps, static_cast<std::uint32_t>(follower_.progress()), c.done ? 1u : 0u};
     done_ = c.done;
   }
-  const auto bytes = encode_drive_command({state.speed_mps, state.lateral_mps, state.yaw_rate_radps}, sequence_++);
+  const auto bytes = drivers::encode_body_velocity({state.speed_mps, state.lateral_mps, state.yaw_rate_radps}, sequence_++);
   port_.emit(context, bytes);
   output_.publish(context, state);
 }

@@ -108,7 +108,9 @@ drivers::RigidTransform SimPlatform::world_from_base() const {
 void SimPlatform::advance_to(std::int64_t time_ns) {
   while (time_ns_ + physics_dt_ns_ <= time_ns) {
     for (DriveBytes bytes; drive_queue_.pop(bytes);) {
-      if (const auto c = decode_drive_command(bytes)) command_ = *c;
+      if (const auto d = drivers::decode_body_velocity(bytes)) {
+        command_ = {d->velocity.speed_mps, d->velocity.lateral_mps, d->velocity.yaw_rate_radps};
+      }
     }
     robot_.step(physics_dt_s_, can_ ? step_drives() : command_);
     time_ns_ += physics_dt_ns_;

@@ -29,7 +29,7 @@
 #include "platform/control/journaled_can_bus.hpp"
 #include "platform/kinematics/drive_kinematics.hpp"
 #include "platform/robot/robot_config.hpp"
-#include "platform/sim/drive_command.hpp"
+#include "drivers/body_velocity_datagram.hpp"
 #include "platform/sim/fork_join.hpp"
 #include "platform/sim/lidar_sim.hpp"
 #include "platform/sim/odometry_sim.hpp"
@@ -99,7 +99,7 @@ class SimPlatform {
 
  private:
   using LidarPacket = std::array<std::byte, drivers::kVelodyneDataBytes>;
-  using DriveBytes = std::array<std::byte, kDriveCommandBytes>;
+  using DriveBytes = std::array<std::byte, drivers::kBodyVelocityBytes>;
 
   // A device's output and the simulated time from which a task may take it.
   template <class Bytes>

@@ -36,3 +36,4 @@ talus_fuzz_target(stl_bounds_fuzz SOURCE stl_bounds_fuzz.cpp LIBS talus_platform
 talus_fuzz_target(slcan_decoder_fuzz SOURCE slcan_decoder_fuzz.cpp LIBS talus_drivers CORPUS corpus/slcan_decoder)
 talus_fuzz_target(cia402_master_fuzz SOURCE cia402_master_fuzz.cpp LIBS talus_drivers RUNS 20000 CORPUS corpus/cia402_master)
 talus_fuzz_target(can_records_fuzz SOURCE can_records_fuzz.cpp LIBS talus_drivers RUNS 200000)
+talus_fuzz_target(body_velocity_fuzz SOURCE body_velocity_fuzz.cpp LIBS talus_drivers)

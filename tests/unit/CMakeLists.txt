@@ -49,3 +49,4 @@ talus_test(drivers_cia402_test SOURCES drivers_cia402_test.cpp LIBS talus_driver
 talus_test(bench_can_test SOURCES bench_can_test.cpp LIBS talus_platform)
 add_dependencies(bench_can_test talus talus-drive-emulator)
 talus_test(kinematics_test SOURCES kinematics_test.cpp LIBS talus_platform)
+talus_test(drivers_body_velocity_test SOURCES drivers_body_velocity_test.cpp LIBS talus_drivers)

@@ -1,14 +1,22 @@
 // `talus bench-can` and `talus-drive-emulator` as a technician runs them: a rehearsal on
 // emulated drives in virtual time (exact timings), a scripted fault that stops it, the
 // failures that must exit 1 at start, and the real thing over slcan TCP in real time —
-// with Talus as the host, and with Debian's python-can as an independent one.
+// with Talus as the host, and with Debian's python-can as an independent one. And
+// `talus bench-legged`, whose datagrams a UDP socket here receives.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "../support/run_command.hpp"
+#include "drivers/body_velocity_datagram.hpp"
 
 namespace {
 
@@ -133,6 +141,50 @@ TEST(BenchCan, DebiansPythonCanTalksCanopenToTheEmulator) {
   const std::string emulated = emulator.finish();
   ASSERT_EQ(host.exit_code, 0) << host.output << emulated;
   EXPECT_EQ(host.output, "boot-up\ndevice type 0x00020192\n");
+}
+
+// A legged controller's port on the loopback interface: what bench-legged sent, read
+// after it has finished (a couple of seconds of 32-byte datagrams fit the socket buffer).
+TEST(BenchLegged, SendsTheStepProfileAsBodyVelocityDatagrams) {
+  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  socklen_t length = sizeof address;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
+  const std::string port = std::to_string(ntohs(address.sin_port));
+  const CommandResult r = talus("bench-legged --config spot --udp 127.0.0.1:" + port + " --profile steps --step-s 0.2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<talus::drivers::BodyVelocityDatagram> received;
+  std::array<std::byte, 64> buffer{};
+  for (ssize_t n; (n = recv(fd, buffer.data(), buffer.size(), MSG_DONTWAIT)) > 0;) {
+    const auto datagram = talus::drivers::decode_body_velocity({buffer.data(), static_cast<std::size_t>(n)});
+    ASSERT_TRUE(datagram);
+    received.push_back(*datagram);
+  }
+  close(fd);
+  // 0.5 s at zero, 4 x 0.2 s of profile, 0.5 s at zero, at 50 Hz: 90 datagrams.
+  ASSERT_EQ(received.size(), 90u) << r.output;
+  for (std::size_t i = 0; i < received.size(); ++i) EXPECT_EQ(received[i].sequence, i);
+  double top = 0, bottom = 0;
+  for (const auto& d : received) {
+    top = std::max(top, d.velocity.speed_mps);
+    bottom = std::min(bottom, d.velocity.speed_mps);
+    EXPECT_EQ(d.velocity.lateral_mps, 0.0);
+  }
+  EXPECT_DOUBLE_EQ(top, 0.3 * 1.6);  // 30 % of Spot's 1.6 m/s
+  EXPECT_DOUBLE_EQ(bottom, -0.3 * 1.6);
+  EXPECT_EQ(received.front().velocity.speed_mps, 0.0);
+  EXPECT_EQ(received.back().velocity.speed_mps, 0.0);
+  EXPECT_NE(last_line(r.output).find("\"result\": \"ok\", \"datagrams\": 90"), std::string::npos) << r.output;
+}
+
+TEST(BenchLegged, ExitsOneWhenNoControllerListensAndRefusesAWheeledRobot) {
+  const CommandResult r = talus("bench-legged --config spot --udp 127.0.0.1:9 --rate-hz 100");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("nothing listens at 127.0.0.1:9"), std::string::npos) << r.output;
+  EXPECT_EQ(talus("bench-legged --config husky --udp 127.0.0.1:9").exit_code, 2);
 }
 
 }  // namespace
