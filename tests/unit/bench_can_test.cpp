@@ -119,6 +119,20 @@ TEST(BenchCan, BringsUpTheEmulatorOverSlcanTcpInRealTime) {
   EXPECT_NE(emulated.find("the host disconnected"), std::string::npos) << emulated;
 }
 
+TEST(BenchCan, CtrlCStopsSafelyAndExitsZero) {
+  EmulatorProcess emulator("--tcp 0 --once --duration-s 20 --robot husky");
+  ASSERT_GT(emulator.port, 0) << emulator.first_line;
+  // SIGINT 1.5 s in: the drives are up (0.38 s) and the profile's first step is running.
+  const CommandResult r = run_command("timeout --preserve-status -s INT 1.5 " + kBin + "/talus bench-can --config husky "
+                                      "--bus slcan-tcp:127.0.0.1:" + std::to_string(emulator.port) + " --profile steps");
+  const std::string emulated = emulator.finish();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stopping: interrupted"), std::string::npos) << r.output;
+  EXPECT_NE(last_line(r.output).find("\"result\": \"interrupted\""), std::string::npos) << r.output;
+  // Zero, then shutdown: the drives end ready to switch on, not enabled.
+  EXPECT_NE(emulated.find("node   1  operational, ready to switch on"), std::string::npos) << emulated;
+}
+
 TEST(BenchCan, BringsUpTheTrackedRobotsEmulatorOverAPseudoTerminal) {
   EmulatorProcess emulator("--pty --duration-s 3 --robot telemax");
   ASSERT_EQ(emulator.bus.rfind("slcan:/dev/pts/", 0), 0u) << emulator.first_line;
