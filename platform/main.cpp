@@ -82,8 +82,9 @@ int sim_command(int argc, char** argv) {
   CommandLine cl("sim",
                  "Runs the navigation executive closed loop against the simulated platform: a world\n"
                  "(terrain, obstacles, a lidar emitting real VLP-16 packets, odometry sources) and a\n"
-                 "robot that drives, settles and can tip over, collide, fall or get stuck. Until the\n"
-                 "planners exist, the robot tracks the route the world's scripted drive traces.\n"
+                 "robot that drives through its CiA 402 drives (emulated on a virtual CAN bus), settles\n"
+                 "and can tip over, collide, fall or get stuck. Until the planners exist, the robot\n"
+                 "tracks the route the world's scripted drive traces.\n"
                  "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png,\n"
                  "DIR/hazards.pgm (the platform's ground-truth hazards) and DIR/short_range.png (the\n"
                  "last short-range costmap beside the ground truth).",
