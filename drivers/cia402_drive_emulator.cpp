@@ -398,7 +398,6 @@ void Cia402DriveEmulator::update(CanBus& bus, std::int64_t now_ns) noexcept {
   }
   if (nmt_ != Nmt::kInitialising) {
     for (std::size_t i = 0; i < emergency_count_; ++i) {
-      ++emergencies_;
       send(bus, canopen::emergency_frame(config_.node, {pending_emergencies_[i], static_cast<std::uint8_t>(values_[kErrorRegister]), {}}));
     }
     emergency_count_ = 0;

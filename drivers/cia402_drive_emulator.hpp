@@ -66,10 +66,9 @@ class Cia402DriveEmulator {
   double velocity() const noexcept { return velocity_; }  // drive units
   std::int32_t position() const noexcept;
   std::uint16_t error_code() const noexcept;
-  // Master heartbeats it has judged lost (0x1016), SDO aborts it sent, EMCYs it sent.
+  // Master heartbeats it has judged lost (0x1016), SDO aborts it sent.
   std::uint32_t consumer_timeouts() const noexcept { return consumer_timeouts_; }
   std::uint32_t sdo_aborts() const noexcept { return sdo_aborts_; }
-  std::uint32_t emergencies() const noexcept { return emergencies_; }
 
   // The object dictionary's entries, by slot; public for the table in the .cpp.
   enum Slot : std::uint8_t {
@@ -120,7 +119,7 @@ class Cia402DriveEmulator {
   bool fault_needs_node_reset_ = false;
   std::array<std::uint16_t, 4> pending_emergencies_{};  // EMCYs the next update() sends
   std::size_t emergency_count_ = 0;
-  std::uint32_t consumer_timeouts_ = 0, sdo_aborts_ = 0, emergencies_ = 0;
+  std::uint32_t consumer_timeouts_ = 0, sdo_aborts_ = 0;
 };
 
 // A rack of emulated drives behind one bus endpoint (the simulator's, or a tools/

@@ -184,12 +184,10 @@ void DriveLink::on_frame(const CanFrame& frame, std::uint32_t function, std::int
         have_position_ = true;
         feedback_.position_actual = position;
         feedback_.wheel_rad = wheel_rad_from_counts(drive_.units, feedback_.position_unwrapped);
-        feedback_.position_time_ns = now_ns;
       }
       return;
     case canopen::kSyncFunction:  // EMCY: 0x080 + node
       if (const auto emergency = canopen::decode_emergency(frame)) {
-        feedback_.last_emergency = emergency->error_code;
         emit(DriveEventKind::kEmergency, now_ns, emergency->error_code, {emergency->error_register, 0});
       } else {
         ++malformed_;

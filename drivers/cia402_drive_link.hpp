@@ -38,8 +38,7 @@ struct DriveFeedback {
   std::int32_t position_actual = 0;  // counts (0x6064), as sent
   std::int64_t position_unwrapped = 0;  // counts since the first position received
   double wheel_radps = 0, wheel_rad = 0;
-  std::int64_t velocity_time_ns = 0, position_time_ns = 0;  // when each last arrived; 0: never
-  std::uint16_t last_emergency = 0;
+  std::int64_t velocity_time_ns = 0;  // when TPDO 1 last arrived; 0: never
 };
 
 class DriveLink {
@@ -61,12 +60,10 @@ class DriveLink {
   void send_shutdown(CanBus& bus) noexcept;
 
   LinkPhase phase() const noexcept { return phase_; }
-  std::int64_t phase_since_ns() const noexcept { return phase_since_ns_; }
   bool enabled() const noexcept { return phase_ == LinkPhase::kEnabled; }
   const DriveFeedback& feedback() const noexcept { return feedback_; }
   canopen::NmtState nmt_state() const noexcept { return nmt_state_; }  // its last heartbeat's
   const DriveConfig& config() const noexcept { return drive_; }
-  std::uint16_t controlword() const noexcept { return controlword_; }
   std::uint64_t malformed_frames() const noexcept { return malformed_; }
   const canopen::SdoClient& sdo() const noexcept { return sdo_; }
 

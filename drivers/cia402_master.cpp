@@ -39,7 +39,6 @@ bool Cia402Master::all_enabled() const noexcept {
 void Cia402Master::receive_all(std::int64_t now_ns) noexcept {
   CanFrame frame;
   while (bus_.receive(frame)) {
-    ++counters_.frames_received;
     const auto cob = canopen::split_cob_id(frame);
     if (!cob || cob->node == 0 || drive_of_node_[cob->node] == kNoDrive) {
       ++counters_.foreign_frames;
@@ -82,7 +81,6 @@ std::uint32_t Cia402Master::judge_safety(std::int64_t now_ns, bool deadline_miss
   if (bus_state_ == CanBusState::kBusOff) reasons |= safety_reason::kBusOff;
   if (deadline_missed) {
     reasons |= safety_reason::kDeadlineMiss;
-    ++counters_.deadline_misses;
     events_.push(DriveEvent{now_ns, kWholeBus, DriveEventKind::kDeadlineMiss, {}, 0});
   }
   if (ever_all_enabled_) {
@@ -97,12 +95,10 @@ std::uint32_t Cia402Master::judge_safety(std::int64_t now_ns, bool deadline_miss
 }
 
 void Cia402Master::step(std::int64_t now_ns, std::span<const double> wheel_radps, bool deadline_missed) noexcept {
-  ++counters_.steps;
   receive_all(now_ns);
   watch_bus(now_ns);
   for (DriveLink& link : links_) link.update(bus_, now_ns);
   stop_reasons_ = judge_safety(now_ns, deadline_missed);
-  if (stop_reasons_ != 0) ++counters_.stopped_steps;
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const double wheel = i < wheel_radps.size() && stop_reasons_ == 0 ? wheel_radps[i] : 0.0;
     links_[i].send_rpdo(bus_, drive_velocity_from_wheel(links_[i].config().units, wheel));

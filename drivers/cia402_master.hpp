@@ -24,9 +24,7 @@
 namespace talus::drivers::cia402 {
 
 struct MasterCounters {
-  std::uint64_t frames_received = 0;
-  std::uint64_t foreign_frames = 0;  // not from a configured drive, or not CANopen
-  std::uint64_t steps = 0, stopped_steps = 0, deadline_misses = 0;
+  std::uint64_t foreign_frames = 0;  // not from a configured drive, or not CANopen: dropped
 };
 
 class Cia402Master {

@@ -112,7 +112,8 @@ std::string_view to_string(DriveFaultAction action) noexcept {
   return "?";
 }
 
-std::optional<std::vector<DriveFault>> parse_drive_faults(std::string_view text, std::string& error) {
+std::optional<std::vector<DriveFault>> parse_drive_faults(std::string_view text, std::span<const canopen::NodeId> nodes,
+                                                          std::string& error) {
   std::vector<DriveFault> faults;
   while (!trim(text).empty()) {
     const std::size_t comma = text.find(',');
@@ -120,6 +121,10 @@ std::optional<std::vector<DriveFault>> parse_drive_faults(std::string_view text,
     text = comma == std::string_view::npos ? std::string_view{} : text.substr(comma + 1);
     const auto fault = parse_one(item, error);
     if (!fault) return std::nullopt;
+    if (std::find(nodes.begin(), nodes.end(), fault->node) == nodes.end()) {
+      error = "'" + std::string(item) + "': no drive has node " + std::to_string(fault->node);
+      return std::nullopt;
+    }
     faults.push_back(*fault);
   }
   std::stable_sort(faults.begin(), faults.end(), [](const DriveFault& a, const DriveFault& b) { return a.at_ns < b.at_ns; });
@@ -131,10 +136,7 @@ std::size_t DriveFaultScript::apply_due(std::int64_t now_ns, std::span<Cia402Dri
   for (; next_ < faults_.size() && faults_[next_].at_ns <= now_ns; ++next_) {
     const DriveFault& fault = faults_[next_];
     const auto drive = std::find_if(drives.begin(), drives.end(), [&](const auto& d) { return d.node() == fault.node; });
-    if (drive == drives.end()) {
-      ++unmatched_;
-      continue;
-    }
+    if (drive == drives.end()) continue;
     ++applied;
     switch (fault.action) {
       case DriveFaultAction::kFault: drive->inject_fault(fault.error_code); break;

@@ -30,21 +30,21 @@ struct DriveFault {
   std::uint16_t error_code = 0x1000;  // generic error, unless the script gives one
 };
 
-// In time order; nullopt with `error` naming the item that is wrong.
-std::optional<std::vector<DriveFault>> parse_drive_faults(std::string_view text, std::string& error);
+// In time order; nullopt with `error` naming the item that is wrong, a node not among
+// `nodes` (the drives there are) included.
+std::optional<std::vector<DriveFault>> parse_drive_faults(std::string_view text, std::span<const canopen::NodeId> nodes,
+                                                          std::string& error);
 
 class DriveFaultScript {
  public:
   explicit DriveFaultScript(std::vector<DriveFault> faults) : faults_(std::move(faults)) {}
-  // Applies every fault due by `now_ns` to the drive with its node; returns how many.
-  // A fault for a node no drive has is skipped and counted.
+  // Applies every fault due by `now_ns` to the drive with its node (`drives` holds the
+  // nodes the script was parsed for); returns how many.
   std::size_t apply_due(std::int64_t now_ns, std::span<Cia402DriveEmulator> drives) noexcept;
-  std::size_t unmatched() const noexcept { return unmatched_; }
-  bool done() const noexcept { return next_ == faults_.size(); }
 
  private:
   std::vector<DriveFault> faults_;
-  std::size_t next_ = 0, unmatched_ = 0;
+  std::size_t next_ = 0;
 };
 
 }  // namespace talus::drivers::cia402

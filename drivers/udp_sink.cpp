@@ -32,7 +32,7 @@ std::unique_ptr<UdpSink> UdpSink::open(const std::string& destination, std::stri
     if (fd >= 0) close(fd);
     return nullptr;
   }
-  return std::unique_ptr<UdpSink>(new UdpSink(fd, destination));
+  return std::unique_ptr<UdpSink>(new UdpSink(fd));
 }
 
 UdpSink::~UdpSink() { close(fd_); }

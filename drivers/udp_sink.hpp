@@ -30,12 +30,10 @@ class UdpSink final : public rt::LiveSink {
 
   void send(const rt::TaskContext& context, std::span<const std::byte> bytes) override;
   const UdpSinkCounters& counters() const noexcept { return counters_; }
-  const std::string& destination() const noexcept { return destination_; }
 
  private:
-  UdpSink(int fd, std::string destination) : fd_(fd), destination_(std::move(destination)) {}
+  explicit UdpSink(int fd) : fd_(fd) {}
   int fd_;
-  std::string destination_;
   UdpSinkCounters counters_;
 };
 

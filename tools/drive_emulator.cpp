@@ -136,14 +136,17 @@ int run(int argc, char** argv) {
   const auto robot = talus::platform::load_robot_config(
       talus::platform::resolve_named_config("robots", cl.value_or("--robot", "husky"), "--robot"));
   if (!robot.can) throw UsageError("talus-drive-emulator: robot '" + robot.name + "' has no CAN drives");
+  std::vector<cia402::Cia402DriveEmulator> drives;
+  std::vector<canopen::NodeId> nodes;
+  for (const auto& d : robot.can->master.drives) {
+    drives.emplace_back(cia402::DriveEmulatorConfig{d.node, d.units, 0.05, 20'000'000, true});
+    nodes.push_back(d.node);
+  }
   std::string error;
-  const auto faults = cia402::parse_drive_faults(cl.value_or("--faults", ""), error);
+  const auto faults = cia402::parse_drive_faults(cl.value_or("--faults", ""), nodes, error);
   if (!faults) throw UsageError("talus-drive-emulator: --faults: " + error);
   cia402::DriveFaultScript script(*faults);
   const auto duration_s = cl.number("--duration-s");
-
-  std::vector<cia402::Cia402DriveEmulator> drives;
-  for (const auto& d : robot.can->master.drives) drives.emplace_back(cia402::DriveEmulatorConfig{d.node, d.units, 0.05, 20'000'000, true});
   std::vector<Reported> seen(drives.size());
 
   std::signal(SIGINT, on_signal);

@@ -61,12 +61,9 @@ int bench_can_command(int argc, char** argv) {
   if (!config) throw UsageError("talus bench-can: --config ROBOT is required");
   const RobotConfig robot = load_robot_config(resolve_named_config("robots", *config, "--config"));
   if (!robot.can) throw UsageError("talus bench-can: robot '" + robot.name + "' has no can section: no CAN drives");
-  const ProfileOptions profile = read_profile_options(cl, "bench-can", kDefaultRateHz);
   BenchOptions options;
-  options.profile = profile.profile;
-  options.step_s = profile.step_s;
-  options.speed_fraction = profile.speed_fraction;
-  const auto period_ns = static_cast<std::int64_t>(1e9 / profile.rate_hz);
+  options.steps = read_profile_options(cl, "bench-can", kDefaultRateHz);
+  const auto period_ns = static_cast<std::int64_t>(1e9 / options.steps.rate_hz);
   const bool emulate = cl.flag("--emulate");
   if (cl.value("--faults") && !emulate) throw UsageError("talus bench-can: --faults needs --emulate");
 
@@ -90,7 +87,9 @@ int bench_can_command(int argc, char** argv) {
     for (const auto& d : robot.can->master.drives) {
       emulated.drives.emplace_back(drivers::cia402::DriveEmulatorConfig{d.node, d.units, 0.05, 20'000'000, true});
     }
-    const auto faults = drivers::cia402::parse_drive_faults(cl.value_or("--faults", ""), error);
+    std::vector<drivers::canopen::NodeId> nodes;
+    for (const auto& drive : emulated.drives) nodes.push_back(drive.node());
+    const auto faults = drivers::cia402::parse_drive_faults(cl.value_or("--faults", ""), nodes, error);
     if (!faults) throw UsageError("talus bench-can: --faults: " + error);
     emulated.faults = drivers::cia402::DriveFaultScript(*faults);
   }

@@ -35,7 +35,8 @@ drivers::cia402::MasterConfig master_config(const RobotConfig& robot, std::int64
 
 CanBench::CanBench(drivers::CanBus& bus, const RobotConfig& robot, std::int64_t period_ns, BenchOptions options, std::FILE* out)
     : master_(bus, master_config(robot, period_ns)), robot_(robot), options_(options), out_(out), bus_name_(bus.name()),
-      profile_(robot.wheel_radius_m > 0 ? options.speed_fraction * robot.max_speed_mps / robot.wheel_radius_m : 0, options.step_s),
+      profile_(robot.wheel_radius_m > 0 ? options.steps.speed_fraction * robot.max_speed_mps / robot.wheel_radius_m : 0,
+               options.steps.step_s),
       wheels_(robot.can->master.drives.size(), 0.0), meters_(wheels_.size()), responses_(wheels_.size()) {}
 
 std::string CanBench::drive_name(std::uint8_t drive) const {
@@ -87,11 +88,11 @@ bool CanBench::step(std::int64_t now_ns) {
       if (master_.all_enabled()) {
         enabled_after_s_ = seconds(now_ns - start_ns_);
         std::fprintf(out_, "%9.3f s  all %zu drives enabled\n", enabled_after_s_, wheels_.size());
-        phase_ = options_.profile ? Phase::kHolding : Phase::kStopping;
+        phase_ = options_.steps.profile ? Phase::kHolding : Phase::kStopping;
         phase_ns_ = now_ns;
-        if (options_.profile) {
+        if (options_.steps.profile) {
           std::fprintf(out_, "           profile: %+.2f, 0, %+.2f, 0 rad/s at every wheel, %.1f s each\n", profile_.peak(),
-                       -profile_.peak(), options_.step_s);
+                       -profile_.peak(), options_.steps.step_s);
         }
       } else if (since_phase_s >= options_.bring_up_timeout_s) {
         std::string waiting;
@@ -100,8 +101,9 @@ bool CanBench::step(std::int64_t now_ns) {
           waiting += (waiting.empty() ? "" : ", ") + master_.drive(i).config().name + " " +
                      std::string(drivers::cia402::to_string(master_.drive(i).phase()));
         }
-        stop(now_ns, "not every drive enabled within " + std::to_string(options_.bring_up_timeout_s).substr(0, 4) +
-                         " s (" + waiting + ")", true);
+        char within[32];
+        std::snprintf(within, sizeof within, "%.1f s", options_.bring_up_timeout_s);
+        stop(now_ns, "not every drive enabled within " + std::string(within) + " (" + waiting + ")", true);
       }
       break;
     case Phase::kHolding:
@@ -109,7 +111,7 @@ bool CanBench::step(std::int64_t now_ns) {
         phase_ = Phase::kProfile;
         phase_ns_ = now_ns;
         segment_ = 0;
-        for (std::size_t i = 0; i < meters_.size(); ++i) meters_[i].begin(0, 0, profile_.at(0), options_.step_s);
+        for (std::size_t i = 0; i < meters_.size(); ++i) meters_[i].begin(0, 0, profile_.at(0), options_.steps.step_s);
         std::fill(wheels_.begin(), wheels_.end(), profile_.at(0));
       }
       break;
@@ -151,7 +153,7 @@ bool CanBench::step(std::int64_t now_ns) {
 void CanBench::finish_step(std::int64_t now_ns, double profile_t_s) {
   for (std::size_t i = 0; i < meters_.size(); ++i) {
     responses_[i].push_back(meters_[i].result());
-    meters_[i].begin(profile_t_s, profile_.at(profile_t_s - options_.step_s), profile_.at(profile_t_s), options_.step_s);
+    meters_[i].begin(profile_t_s, profile_.at(profile_t_s - options_.steps.step_s), profile_.at(profile_t_s), options_.steps.step_s);
   }
   std::fprintf(out_, "%9.3f s  step %zu to %+.2f rad/s:", seconds(now_ns - start_ns_), segment_ + 1, responses_[0].back().to_radps);
   for (std::size_t i = 0; i < responses_.size(); ++i) {

@@ -13,6 +13,7 @@
 
 #include "drivers/can_bus.hpp"
 #include "drivers/cia402_master.hpp"
+#include "platform/bench/profile_options.hpp"
 #include "platform/bench/step_profile.hpp"
 #include "platform/bench/step_response.hpp"
 #include "platform/robot/robot_config.hpp"
@@ -20,9 +21,7 @@
 namespace talus::platform::bench {
 
 struct BenchOptions {
-  bool profile = false;
-  double step_s = 2.0;            // each level of the profile
-  double speed_fraction = 0.3;    // of the robot's top wheel speed (max_speed_mps / wheel radius)
+  ProfileOptions steps;  // speed_fraction: of the top wheel speed (max_speed_mps / wheel radius)
   double bring_up_timeout_s = 10;
   double stop_s = 0.5;            // at zero before the drives are shut down
 };
@@ -42,7 +41,6 @@ class CanBench {
   // One JSON object: the result, the bring-up time and every step's response per drive.
   std::string summary_json() const;
   const drivers::cia402::Cia402Master& master() const noexcept { return master_; }
-  const std::vector<std::vector<StepResult>>& responses() const noexcept { return responses_; }
 
  private:
   enum class Phase { kBringUp, kHolding, kProfile, kStopping, kDone };

@@ -64,7 +64,8 @@ void CanControlTask::step(const rt::TaskContext& context) {
   sim::DriveState wanted{};
   command_.read(context, wanted);
   const BodyTwist twist = limiter_.step({wanted.speed_mps, wanted.lateral_mps, wanted.yaw_rate_radps}, period_s_);
-  kinematics_.drive_speeds(kinematics_.inverse(twist), robot_.can->roles, wheel_radps_);
+  const DriveSetpoints setpoints = kinematics_.inverse(twist);
+  kinematics_.drive_speeds(setpoints, robot_.can->roles, wheel_radps_);
   master_->step(context.time_ns, wheel_radps_, deadline_missed);
 
   DriveSetpoints measured;
@@ -77,7 +78,7 @@ void CanControlTask::step(const rt::TaskContext& context) {
       case DriveRole::kTraction: measured.traction_radps = feedback.wheel_radps; break;
     }
   }
-  measured.steering_rad = kinematics_.inverse(twist).steering_rad;  // the servo is not on CAN: as commanded
+  measured.steering_rad = setpoints.steering_rad;  // the servo is not on CAN: as commanded
   const BodyTwist moving = kinematics_.forward(measured);
   odometry_.update(robot_.can->roles, wheel_rad_, measured.steering_rad);
   if (master_->stop_reasons() != 0) limiter_.reset({moving.speed_mps, 0, moving.yaw_rate_radps});

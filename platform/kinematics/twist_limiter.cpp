@@ -27,15 +27,13 @@ BodyTwist TwistLimiter::step(const BodyTwist& target, double dt_s) noexcept {
   speed_.step(target.speed_mps, dt_s, limits_.accel_mps2, limits_.jerk_mps3);
   lateral_.step(target.lateral_mps, dt_s, limits_.accel_mps2, limits_.jerk_mps3);
   yaw_.step(target.yaw_rate_radps, dt_s, limits_.yaw_accel_radps2, limits_.yaw_jerk_radps3);
-  current_ = {speed_.value, lateral_.value, yaw_.value};
-  return current_;
+  return {speed_.value, lateral_.value, yaw_.value};
 }
 
 void TwistLimiter::reset(const BodyTwist& twist) noexcept {
   speed_ = {twist.speed_mps, 0};
   lateral_ = {twist.lateral_mps, 0};
   yaw_ = {twist.yaw_rate_radps, 0};
-  current_ = twist;
 }
 
 }  // namespace talus::platform

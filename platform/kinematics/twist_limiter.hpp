@@ -20,7 +20,6 @@ class TwistLimiter {
   BodyTwist step(const BodyTwist& target, double dt_s) noexcept;
   // Starts again from `twist` at rest (after a safety stop: from what the drives do).
   void reset(const BodyTwist& twist = {}) noexcept;
-  const BodyTwist& current() const noexcept { return current_; }
 
  private:
   struct Axis {
@@ -29,7 +28,6 @@ class TwistLimiter {
   };
   TwistLimits limits_;
   Axis speed_, lateral_, yaw_;
-  BodyTwist current_;
 };
 
 }  // namespace talus::platform

@@ -23,7 +23,6 @@ class WheelOdometry {
   void update(std::span<const DriveRole> roles, std::span<const double> wheel_rad, double steering_rad = 0) noexcept;
   const PlanarPose& pose() const noexcept { return pose_; }
   double distance_m() const noexcept { return distance_m_; }
-  void reset(const PlanarPose& pose) noexcept { pose_ = pose; }
 
  private:
   const DriveKinematics& kinematics_;

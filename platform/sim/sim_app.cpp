@@ -210,13 +210,18 @@ std::string SimApp::summary_fields() const {
   if (const auto* master = can_control_->master()) {
     const CanControlCounters& can = can_control_->counters();
     const drivers::CanBusCounters bus = platform_->can_counters();
+    std::uint64_t malformed = 0;  // by the drives' links: wrong-length PDOs, heartbeats, EMCYs
+    for (std::size_t i = 0; i < master->drive_count(); ++i) malformed += master->drive(i).malformed_frames();
     std::snprintf(buffer, sizeof buffer,
                   ",\n  \"can_drives\": %zu,\n  \"can_enabled_after_s\": %.3f,\n  \"can_events\": %" PRIu64
-                  ",\n  \"can_safety_stops\": %" PRIu64 ",\n  \"can_drive_faults\": %" PRIu64
-                  ",\n  \"can_heartbeats_lost\": %" PRIu64 ",\n  \"can_frames_sent\": %" PRIu64
-                  ",\n  \"can_frames_received\": %" PRIu64,
-                  master->drive_count(), can.enabled_after_s, can.events, can.safety_stops, can.faults,
-                  can.heartbeats_lost, bus.received, bus.sent);
+                  ",\n  \"can_events_lost\": %" PRIu64 ",\n  \"can_safety_stops\": %" PRIu64
+                  ",\n  \"can_drive_faults\": %" PRIu64 ",\n  \"can_heartbeats_lost\": %" PRIu64
+                  ",\n  \"can_drives_failed\": %" PRIu64 ",\n  \"can_deadline_misses\": %" PRIu64
+                  ",\n  \"can_frames_sent\": %" PRIu64 ",\n  \"can_frames_received\": %" PRIu64
+                  ",\n  \"can_frames_foreign\": %" PRIu64 ",\n  \"can_frames_malformed\": %" PRIu64,
+                  master->drive_count(), can.enabled_after_s, can.events, master->events_lost(), can.safety_stops,
+                  can.faults, can.heartbeats_lost, can.failed, can.deadline_misses, bus.received, bus.sent,
+                  master->counters().foreign_frames, malformed);
     text += buffer;
   }
   text += ",\n  \"failures\": [";

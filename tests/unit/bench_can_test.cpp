@@ -101,6 +101,9 @@ TEST(BenchCan, ABusThatCannotBeOpenedExitsOneSayingWhy) {
   EXPECT_EQ(talus("bench-can --config spot").exit_code, 2);  // legged: no CAN drives
   EXPECT_EQ(talus("bench-can --config husky --profile ramps").exit_code, 2);
   EXPECT_EQ(talus("bench-can --config husky --faults 1:1:fault").exit_code, 2);  // needs --emulate
+  const CommandResult nobody = talus("bench-can --config husky --emulate --faults 1:9:fault");
+  EXPECT_EQ(nobody.exit_code, 2);
+  EXPECT_NE(nobody.output.find("'1:9:fault': no drive has node 9"), std::string::npos) << nobody.output;
 }
 
 TEST(BenchCan, BringsUpTheEmulatorOverSlcanTcpInRealTime) {

@@ -104,6 +104,8 @@ TEST(SimScenario, EveryMissionDrivesThroughTheCia402MasterAndReplaysItsFrames) {
   EXPECT_EQ(summary_number(summary, "can_enabled_after_s"), 0.37);
   EXPECT_EQ(summary_number(summary, "can_safety_stops"), 0.0);
   EXPECT_EQ(summary_number(summary, "can_heartbeats_lost"), 0.0);
+  EXPECT_EQ(summary_number(summary, "can_frames_foreign"), 0.0);
+  EXPECT_EQ(summary_number(summary, "can_frames_malformed"), 0.0);
   EXPECT_GT(summary_number(summary, "distance_m"), 1.0);  // the wheels the master turns move it
   std::string error;
   const auto header = talus::platform::read_run_header(dir + "/run.tlog", error);
