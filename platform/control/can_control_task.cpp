@@ -43,6 +43,7 @@ CanControlTask::CanControlTask(rt::Journal& journal, const RobotConfig& robot, s
   bus_ = std::make_unique<JournaledCanBus>(journal, "can_control", received, transmit, kFramesPerPoll);
   master_ = std::make_unique<drivers::cia402::Cia402Master>(*bus_, master_config(robot, period_ns));
   wheel_radps_.resize(master_->drive_count());
+  measured_radps_.resize(master_->drive_count());
   wheel_rad_.resize(master_->drive_count());
 }
 
@@ -68,16 +69,11 @@ void CanControlTask::step(const rt::TaskContext& context) {
   kinematics_.drive_speeds(setpoints, robot_.can->roles, wheel_radps_);
   master_->step(context.time_ns, wheel_radps_, deadline_missed);
 
-  DriveSetpoints measured;
   for (std::size_t i = 0; i < master_->drive_count(); ++i) {
-    const auto& feedback = master_->drive(i).feedback();
-    wheel_rad_[i] = feedback.wheel_rad;
-    switch (robot_.can->roles[i]) {
-      case DriveRole::kLeft: measured.left_radps = feedback.wheel_radps; break;
-      case DriveRole::kRight: measured.right_radps = feedback.wheel_radps; break;
-      case DriveRole::kTraction: measured.traction_radps = feedback.wheel_radps; break;
-    }
+    measured_radps_[i] = master_->drive(i).feedback().wheel_radps;
+    wheel_rad_[i] = master_->drive(i).feedback().wheel_rad;
   }
+  DriveSetpoints measured = gather_by_role(robot_.can->roles, measured_radps_);
   measured.steering_rad = setpoints.steering_rad;  // the servo is not on CAN: as commanded
   const BodyTwist moving = kinematics_.forward(measured);
   odometry_.update(robot_.can->roles, wheel_rad_, measured.steering_rad);

@@ -64,7 +64,7 @@ class CanControlTask final : public rt::Task {
   std::unique_ptr<rt::InputPort> missed_;  // this task's own deadline misses
   std::unique_ptr<JournaledCanBus> bus_;
   std::unique_ptr<drivers::cia402::Cia402Master> master_;
-  std::vector<double> wheel_radps_, wheel_rad_;
+  std::vector<double> wheel_radps_, measured_radps_, wheel_rad_;  // commanded, fed back, angles
   bool started_ = false;
   CanControlCounters counters_;
   rt::RecordedChannel<CanControlState> output_;

@@ -81,6 +81,22 @@ BodyTwist DriveKinematics::forward(const DriveSetpoints& measured) const noexcep
   return twist;
 }
 
+DriveSetpoints gather_by_role(std::span<const DriveRole> roles, std::span<const double> values) noexcept {
+  DriveSetpoints sum;
+  int left = 0, right = 0, traction = 0;
+  for (std::size_t i = 0; i < roles.size() && i < values.size(); ++i) {
+    switch (roles[i]) {
+      case DriveRole::kLeft: sum.left_radps += values[i], ++left; break;
+      case DriveRole::kRight: sum.right_radps += values[i], ++right; break;
+      case DriveRole::kTraction: sum.traction_radps += values[i], ++traction; break;
+    }
+  }
+  if (left) sum.left_radps /= left;
+  if (right) sum.right_radps /= right;
+  if (traction) sum.traction_radps /= traction;
+  return sum;
+}
+
 void DriveKinematics::drive_speeds(const DriveSetpoints& setpoints, std::span<const DriveRole> roles,
                                    std::span<double> wheel_radps) const noexcept {
   for (std::size_t i = 0; i < roles.size() && i < wheel_radps.size(); ++i) {

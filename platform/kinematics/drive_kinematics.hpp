@@ -23,6 +23,10 @@ struct DriveSetpoints {
   double steering_rad = 0;                 // Ackermann, positive to the left
 };
 
+// Per role, the mean of `values` (wheel speeds or angles, one per drive in `roles` order):
+// what drive_speeds() spread over the drives, gathered back. The steering is left at 0.
+DriveSetpoints gather_by_role(std::span<const DriveRole> roles, std::span<const double> values) noexcept;
+
 class DriveKinematics {
  public:
   explicit DriveKinematics(const RobotConfig& robot);

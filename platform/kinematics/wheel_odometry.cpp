@@ -6,18 +6,7 @@
 namespace talus::platform {
 
 void WheelOdometry::update(std::span<const DriveRole> roles, std::span<const double> wheel_rad, double steering_rad) noexcept {
-  DriveSetpoints angles;
-  int left = 0, right = 0, traction = 0;
-  for (std::size_t i = 0; i < roles.size() && i < wheel_rad.size(); ++i) {
-    switch (roles[i]) {
-      case DriveRole::kLeft: angles.left_radps += wheel_rad[i], ++left; break;
-      case DriveRole::kRight: angles.right_radps += wheel_rad[i], ++right; break;
-      case DriveRole::kTraction: angles.traction_radps += wheel_rad[i], ++traction; break;
-    }
-  }
-  if (left) angles.left_radps /= left;
-  if (right) angles.right_radps /= right;
-  if (traction) angles.traction_radps /= traction;
+  DriveSetpoints angles = gather_by_role(roles, wheel_rad);  // rad in the rad/s fields
   angles.steering_rad = steering_rad;
   if (!anchored_) {
     anchored_ = true;

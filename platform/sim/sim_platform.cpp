@@ -52,6 +52,7 @@ SimPlatform::SimulatedDrives::SimulatedDrives(const RobotConfig& robot)
     drives.back().power_on(0);
     units.push_back(drive.units);
   }
+  wheel_radps.resize(drives.size());
 }
 
 SimPlatform::~SimPlatform() { stop_thread(); }
@@ -59,16 +60,11 @@ SimPlatform::~SimPlatform() { stop_thread(); }
 BodyCommand SimPlatform::step_drives() {
   can_->network.set_time_ns(time_ns_);
   drivers::cia402::serve_drives(*can_->drive_end, can_->drives, time_ns_);
-  DriveSetpoints wheels;
   for (std::size_t i = 0; i < can_->drives.size(); ++i) {
     const auto velocity = static_cast<std::int32_t>(std::lround(can_->drives[i].velocity()));
-    const double wheel_radps = drivers::cia402::wheel_radps_from_drive(can_->units[i], velocity);
-    switch (can_->roles[i]) {
-      case DriveRole::kLeft: wheels.left_radps = wheel_radps; break;
-      case DriveRole::kRight: wheels.right_radps = wheel_radps; break;
-      case DriveRole::kTraction: wheels.traction_radps = wheel_radps; break;
-    }
+    can_->wheel_radps[i] = drivers::cia402::wheel_radps_from_drive(can_->units[i], velocity);
   }
+  DriveSetpoints wheels = gather_by_role(can_->roles, can_->wheel_radps);
   // The steering servo is not on CAN: it follows the body velocity datagram's curvature.
   wheels.steering_rad = kinematics_.inverse(command_).steering_rad;
   return kinematics_.forward(wheels);

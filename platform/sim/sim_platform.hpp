@@ -164,6 +164,7 @@ class SimPlatform {
     std::vector<drivers::cia402::Cia402DriveEmulator> drives;
     std::vector<drivers::cia402::DriveUnits> units;
     std::vector<DriveRole> roles;
+    std::vector<double> wheel_radps;  // each drive's, this physics step
     CanBusSource source;
     CanBusSink sink;
   };
