@@ -7,15 +7,13 @@
 #include <cstddef>
 #include <vector>
 
+#include "nav/planar_motion.hpp"
+
 namespace talus::nav {
 
 struct RoutePoint {
   double x_m = 0, y_m = 0;
   double speed_mps = 0;  // speed on the leg that ends at this point
-};
-
-struct Pose2D {
-  double x_m = 0, y_m = 0, yaw_rad = 0;
 };
 
 struct RouteCommand {

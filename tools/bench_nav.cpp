@@ -21,39 +21,14 @@
 #include "nav/mid_range_layer.hpp"
 #include "nav/settling.hpp"
 #include "nav/short_range_layer.hpp"
+#include "tools/ring_scan.hpp"
 
 namespace {
 
 using namespace talus::nav;
 
-struct Point {
-  float x_m, y_m, z_m;
-};
-
-// A ring scan of `beams` lasers (elevations -25..+15°) by 1800 azimuths over gently rolling
-// ground 0.7 m below the sensor, with a few boxes standing on it.
-std::vector<Point> ring_scan(int beams) {
-  std::vector<Point> points;
-  const auto terrain = [](double x, double y) {
-    const bool box = std::fmod(std::abs(x) + 100, 6.0) < 0.6 && std::fmod(std::abs(y) + 100, 7.0) < 0.6;
-    return 0.05 * std::sin(0.3 * x) * std::cos(0.2 * y) + (box ? 0.5 : 0.0);
-  };
-  for (int b = 0; b < beams; ++b) {
-    const double e = (-25.0 + 40.0 * b / (beams - 1)) * std::numbers::pi / 180.0;
-    if (e >= -0.5 * std::numbers::pi / 180.0) continue;  // upward rays meet nothing here
-    for (int a = 0; a < 1800; ++a) {
-      const double az = 2 * std::numbers::pi * a / 1800;
-      const double dx = std::cos(e) * std::cos(az), dy = std::cos(e) * std::sin(az), dz = std::sin(e);
-      for (double t = 0.3; t < 40.0; t += 0.05) {
-        if (t * dz <= terrain(t * dx, t * dy) - 0.7) {
-          points.push_back({static_cast<float>(t * dx), static_cast<float>(t * dy), static_cast<float>(t * dz)});
-          break;
-        }
-      }
-    }
-  }
-  return points;
-}
+using Point = talus::tools::RingPoint;
+using talus::tools::ring;
 
 template <class P>
 void segment(benchmark::State& state, const std::vector<P>& points, double sensor_height_m) {
@@ -80,15 +55,13 @@ void BM_GroundSegmentationKitti(benchmark::State& state) {
 BENCHMARK(BM_GroundSegmentationKitti)->Unit(benchmark::kMillisecond);
 
 void BM_GroundSegmentationRing(benchmark::State& state) {
-  static const std::vector<Point> vlp16 = ring_scan(16), beams128 = ring_scan(128);
-  segment(state, state.range(0) == 16 ? vlp16 : beams128, 0.7);
+  segment(state, ring(state.range(0)), 0.7);
 }
 BENCHMARK(BM_GroundSegmentationRing)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond);
 
 // Filling the tables from a segmented scan and settling all 40,000 cells x 8 headings.
 void BM_SettleShortRange(benchmark::State& state) {
-  static const std::vector<Point> vlp16 = ring_scan(16), beams128 = ring_scan(128);
-  const std::vector<Point>& points = state.range(0) == 16 ? vlp16 : beams128;
+  const std::vector<Point>& points = ring(state.range(0));
   GroundSegmentationConfig segmentation_config;
   segmentation_config.sensor_height_m = 0.7;
   GroundSegmentation segmentation(segmentation_config);
@@ -111,11 +84,6 @@ void BM_SettleShortRange(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(points.size());
 }
 BENCHMARK(BM_SettleShortRange)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond);
-
-const std::vector<Point>& ring(std::int64_t beams) {
-  static const std::vector<Point> vlp16 = ring_scan(16), beams128 = ring_scan(128);
-  return beams == 16 ? vlp16 : beams128;
-}
 
 ShortRangeConfig short_range_config() {
   ShortRangeConfig config;

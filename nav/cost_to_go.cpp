@@ -1,0 +1,190 @@
+#include "nav/cost_to_go.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace talus::nav {
+
+namespace {
+// A diagonal step costs √2 of a straight one: 181/128 = 1.41406.
+constexpr std::uint32_t diagonal(std::uint32_t straight) noexcept { return (straight * 181) >> 7; }
+}  // namespace
+
+CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, double resolution_m)
+    : config_(config),
+      side_(cells_per_side),
+      resolution_m_(resolution_m),
+      step_(cells_per_side * cells_per_side),
+      distance_(cells_per_side * cells_per_side, kInfinite),
+      next_(cells_per_side * cells_per_side),
+      previous_(cells_per_side * cells_per_side) {
+  // Every distance in the queue lies within the edge seeds' spread plus one step of the
+  // smallest, so that many buckets never wrap onto a live one.
+  const double steepest = std::max(1 + config.cost_weight, config.unknown_factor) * kUnitsPerCell;
+  const double spread = config.unknown_factor * kUnitsPerCell * std::numbers::sqrt2 * static_cast<double>(side_);
+  buckets_.assign(static_cast<std::size_t>(spread + 2 * steepest) + 2, kNone);
+}
+
+std::uint32_t CostToGo::cell_at(double x_m, double y_m) const noexcept {
+  const double u = std::floor(x_m / resolution_m_) - static_cast<double>(origin_[0]);
+  const double v = std::floor(y_m / resolution_m_) - static_cast<double>(origin_[1]);
+  const auto side = static_cast<double>(side_);
+  if (!(u >= 0 && v >= 0 && u < side && v < side)) return kNone;
+  return static_cast<std::uint32_t>(static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u));
+}
+
+void CostToGo::link(std::uint32_t cell, std::uint32_t distance) noexcept {
+  std::uint32_t& head = buckets_[distance % buckets_.size()];
+  distance_[cell] = distance;
+  next_[cell] = head;
+  previous_[cell] = kNone;
+  if (head != kNone) previous_[head] = cell;
+  head = cell;
+}
+
+void CostToGo::unlink(std::uint32_t cell) noexcept {
+  if (previous_[cell] != kNone) {
+    next_[previous_[cell]] = next_[cell];
+  } else {
+    buckets_[distance_[cell] % buckets_.size()] = next_[cell];
+  }
+  if (next_[cell] != kNone) previous_[next_[cell]] = previous_[cell];
+}
+
+void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, double robot_x_m,
+                    double robot_y_m) noexcept {
+  ++plans_;
+  origin_ = costs.origin();
+  const auto units = [](double per_cell) { return static_cast<std::uint16_t>(std::lround(per_cell * kUnitsPerCell)); };
+  const std::uint16_t unknown = units(config_.unknown_factor), hardest = units(1 + config_.cost_weight);
+  for (std::size_t v = 0; v < side_; ++v) {
+    for (std::size_t u = 0; u < side_; ++u) {
+      const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
+      const CellCost c = worst_of(headings);
+      std::uint16_t& step = step_[v * side_ + u];
+      if (c.cost == kCostLethal) step = 0;
+      else if (c.cost == kCostUnknown) step = unknown;
+      else step = units(1 + config_.cost_weight * c.cost / kCostMaxTraversable);
+    }
+  }
+  const std::uint32_t robot = cell_at(robot_x_m, robot_y_m);
+  if (robot != kNone) {
+    const auto reach = static_cast<std::int64_t>(std::ceil(config_.free_radius_m / resolution_m_));
+    const auto ru = static_cast<std::int64_t>(robot % side_), rv = static_cast<std::int64_t>(robot / side_);
+    const auto last = static_cast<std::int64_t>(side_) - 1;
+    for (std::int64_t v = std::max<std::int64_t>(0, rv - reach); v <= std::min(last, rv + reach); ++v) {
+      for (std::int64_t u = std::max<std::int64_t>(0, ru - reach); u <= std::min(last, ru + reach); ++u) {
+        std::uint16_t& step = step_[static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u)];
+        if (step == 0 && (u - ru) * (u - ru) + (v - rv) * (v - rv) <= reach * reach) step = hardest;
+      }
+    }
+  }
+
+  std::fill(distance_.begin(), distance_.end(), kInfinite);
+  std::fill(buckets_.begin(), buckets_.end(), kNone);
+  std::size_t queued = 0;
+  std::uint32_t current = kInfinite;
+  const auto seed = [&](std::uint32_t cell, std::uint32_t d) {
+    link(cell, d);
+    ++queued;
+    current = std::min(current, d);
+  };
+  const std::uint32_t goal = cell_at(goal_x_m, goal_y_m);
+  goal_in_window_ = goal != kNone;
+  if (goal_in_window_) {
+    seed(goal, 0);  // even on a lethal cell: the way leads up to it
+  } else {
+    for (std::size_t v = 0; v < side_; ++v) {
+      for (std::size_t u = 0; u < side_; ++u) {
+        if (u != 0 && v != 0 && u != side_ - 1 && v != side_ - 1) continue;
+        const auto cell = static_cast<std::uint32_t>(v * side_ + u);
+        if (step_[cell] == 0) continue;
+        const double x = (static_cast<double>(origin_[0]) + static_cast<double>(u) + 0.5) * resolution_m_;
+        const double y = (static_cast<double>(origin_[1]) + static_cast<double>(v) + 0.5) * resolution_m_;
+        const double cells_on = std::hypot(goal_x_m - x, goal_y_m - y) / resolution_m_;
+        seed(cell, static_cast<std::uint32_t>(std::lround(config_.unknown_factor * kUnitsPerCell * cells_on)));
+      }
+    }
+  }
+
+  const auto reach_units = static_cast<std::uint32_t>(std::max<double>(hardest, unknown) * config_.reach_m / resolution_m_);
+  std::uint32_t stop_after = kInfinite;
+  settled_ = 0;
+  const auto side = static_cast<std::int64_t>(side_);
+  while (queued > 0 && current <= stop_after) {
+    std::uint32_t cell = buckets_[current % buckets_.size()];
+    if (cell == kNone) {
+      ++current;
+      continue;
+    }
+    unlink(cell);
+    --queued;
+    ++settled_;
+    if (cell == robot) stop_after = current + reach_units;
+    const auto u = static_cast<std::int64_t>(cell % side_), v = static_cast<std::int64_t>(cell / side_);
+    for (std::int64_t dv = -1; dv <= 1; ++dv) {
+      for (std::int64_t du = -1; du <= 1; ++du) {
+        if ((du == 0 && dv == 0) || u + du < 0 || v + dv < 0 || u + du >= side || v + dv >= side) continue;
+        const auto n = static_cast<std::uint32_t>((v + dv) * side + u + du);
+        if (step_[n] == 0) continue;
+        std::uint32_t cost = step_[n];
+        if (du != 0 && dv != 0) {
+          // No cutting a blocked corner.
+          if (step_[static_cast<std::size_t>(v * side + u + du)] == 0 || step_[static_cast<std::size_t>((v + dv) * side + u)] == 0) continue;
+          cost = diagonal(cost);
+        }
+        const std::uint32_t d = current + cost;
+        if (d >= distance_[n]) continue;
+        if (distance_[n] != kInfinite) unlink(n);  // queued: settled cells are never nearer
+        else ++queued;
+        link(n, d);
+      }
+    }
+  }
+}
+
+double CostToGo::at(double x_m, double y_m) const noexcept {
+  const double fx = x_m / resolution_m_ - static_cast<double>(origin_[0]) - 0.5;
+  const double fy = y_m / resolution_m_ - static_cast<double>(origin_[1]) - 0.5;
+  const auto side = static_cast<double>(side_);
+  if (!(fx > -0.5 && fy > -0.5 && fx < side - 0.5 && fy < side - 0.5)) return std::numeric_limits<double>::infinity();
+  const double u0 = std::floor(fx), v0 = std::floor(fy), tu = fx - u0, tv = fy - v0;
+  const auto value = [&](double u, double v) {
+    if (u < 0 || v < 0 || u >= side || v >= side) return kInfinite;
+    return distance_[static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u)];
+  };
+  const std::uint32_t corners[4] = {value(u0, v0), value(u0 + 1, v0), value(u0, v0 + 1), value(u0 + 1, v0 + 1)};
+  const double to_metres = resolution_m_ / kUnitsPerCell;
+  if (std::find(std::begin(corners), std::end(corners), kInfinite) != std::end(corners)) {
+    // Near a wall or the window's edge: the nearest cell alone.
+    const std::uint32_t nearest = value(std::round(fx), std::round(fy));
+    return nearest == kInfinite ? std::numeric_limits<double>::infinity() : nearest * to_metres;
+  }
+  const double bottom = (1 - tu) * corners[0] + tu * corners[1], top = (1 - tu) * corners[2] + tu * corners[3];
+  return ((1 - tv) * bottom + tv * top) * to_metres;
+}
+
+std::size_t CostToGo::path(double x_m, double y_m, std::span<Pose2D> out) const noexcept {
+  std::uint32_t cell = cell_at(x_m, y_m);
+  std::size_t count = 0;
+  const auto side = static_cast<std::int64_t>(side_);
+  while (cell != kNone && distance_[cell] != kInfinite && count < out.size()) {
+    const auto u = static_cast<std::int64_t>(cell % side_), v = static_cast<std::int64_t>(cell / side_);
+    out[count++] = {(static_cast<double>(origin_[0] + u) + 0.5) * resolution_m_,
+                    (static_cast<double>(origin_[1] + v) + 0.5) * resolution_m_, 0};
+    std::uint32_t best = cell;
+    for (std::int64_t dv = -1; dv <= 1; ++dv) {
+      for (std::int64_t du = -1; du <= 1; ++du) {
+        if (u + du < 0 || v + dv < 0 || u + du >= side || v + dv >= side) continue;
+        const auto n = static_cast<std::uint32_t>((v + dv) * side + u + du);
+        if (distance_[n] < distance_[best]) best = n;
+      }
+    }
+    if (best == cell) break;  // the goal, or an edge cell the goal lies beyond
+    cell = best;
+  }
+  return count;
+}
+
+}  // namespace talus::nav

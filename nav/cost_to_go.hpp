@@ -1,0 +1,86 @@
+#pragma once
+// The mid-range planner (DESIGN.md §3): a grid search on the mid-range costmap from the
+// goal outwards — Dijkstra's algorithm over 8-connected cells with integer costs and a
+// bucket queue (Dial's), O(cells) — that gives every cell of the window its cost to go.
+// The local planner reads that field at its primitives' ends, as progress; the path down
+// its gradient from the robot is the plan, for pictures and for whoever wants one.
+//
+// What a cell costs to cross, per metre: a lethal one (at its worst heading) cannot be
+// entered; an unknown one costs unknown_factor, so the search explores the unseen rather
+// than give up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
+// A goal beyond the window is reached through the window's edge: every edge cell starts
+// with the straight-line distance on to the goal, at the unknown rate. The cells within
+// free_radius_m of the robot are never lethal to it: the robot is there already, and
+// the short range, not this coarse layer, says whether it may move.
+//
+// The search stops once it has settled the robot's cell and every cell the local planner
+// could reach from it (reach_m); what lies farther keeps an upper bound, which is all the
+// local planner needs to see it as no progress. Recomputed whole at each replan (an
+// incremental D* Lite would repair instead; the whole search fits its budget).
+// The window is the costmap grid's: same cells, same origin. Sized at construction; a
+// plan allocates nothing.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "nav/cell_cost.hpp"
+#include "nav/planar_motion.hpp"
+#include "nav/rolling_grid.hpp"
+#include "nav/settling.hpp"
+
+namespace talus::nav {
+
+struct CostToGoConfig {
+  double cost_weight = 2.0;     // a cell of cost 252 costs 1 + this per metre
+  double unknown_factor = 1.5;  // an unseen cell's cost per metre
+  double free_radius_m = 1.0;
+  double reach_m = 10.0;        // settled around the robot at least this far
+};
+
+class CostToGo {
+ public:
+  using CostGrid = RollingGrid<std::array<CellCost, kHeadings>, 2>;
+
+  CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, double resolution_m);
+
+  // Plans toward (goal_x_m, goal_y_m) over `costs` (this planner's size and resolution)
+  // for a robot at (robot_x_m, robot_y_m); all in the costmap grid's frame.
+  void plan(const CostGrid& costs, double goal_x_m, double goal_y_m, double robot_x_m, double robot_y_m) noexcept;
+
+  // The cost to go in metres of easy ground, bilinear between cell centres; +infinity
+  // where no way leads or outside the window.
+  double at(double x_m, double y_m) const noexcept;
+  // The plan: from (x_m, y_m) down the gradient, a point a cell, until the goal or the
+  // window's edge, at most out.size() points. Returns how many.
+  std::size_t path(double x_m, double y_m, std::span<Pose2D> out) const noexcept;
+
+  bool goal_in_window() const noexcept { return goal_in_window_; }
+  std::uint64_t cells_settled() const noexcept { return settled_; }  // in the last plan
+  std::uint64_t plans() const noexcept { return plans_; }
+
+ private:
+  static constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  static constexpr double kUnitsPerCell = 100;  // integer cost of one cell's straight step on easy ground
+
+  void link(std::uint32_t cell, std::uint32_t distance) noexcept;
+  void unlink(std::uint32_t cell) noexcept;
+  // The window cell holding (x_m, y_m), or kNone.
+  std::uint32_t cell_at(double x_m, double y_m) const noexcept;
+
+  CostToGoConfig config_;
+  std::size_t side_;
+  double resolution_m_;
+  CostGrid::Index origin_{};
+  std::vector<std::uint16_t> step_;      // per cell: the cost of entering it straight; 0: blocked
+  std::vector<std::uint32_t> distance_;  // per cell, in cost units
+  std::vector<std::uint32_t> next_, previous_;  // the bucket lists
+  std::vector<std::uint32_t> buckets_;
+  bool goal_in_window_ = false;
+  std::uint64_t settled_ = 0, plans_ = 0;
+};
+
+}  // namespace talus::nav

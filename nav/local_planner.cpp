@@ -1,0 +1,154 @@
+#include "nav/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace talus::nav {
+
+namespace {
+
+// Chamfer steps in half cells: 2 straight, 3 diagonal (within 6 % of Euclid).
+constexpr unsigned kStraight = 2, kDiagonal = 3;
+
+struct SweepTotals {
+  std::uint32_t cost = 0, entries = 0;
+  std::uint32_t clearance = 255;
+};
+
+// What a sweep walks: the costmap's entries, the posture's cost for unknown ones, and the
+// clearance of each entry's cell.
+struct ScoringView {
+  const CellCost* cells;
+  const std::uint8_t* clearance;
+  std::uint32_t unknown_cost;
+};
+
+// Adds a sweep's entries to `totals`; false at the first lethal one.
+bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTotals& totals) noexcept {
+  std::uint32_t cost = 0, clearance = totals.clearance;
+  for (const std::uint32_t entry : sweep) {
+    const std::uint32_t c = view.cells[entry].cost;
+    const std::uint32_t judged = c == kCostUnknown ? view.unknown_cost : c;
+    if (judged == kCostLethal) return false;
+    cost += judged;
+    clearance = std::min<std::uint32_t>(clearance, view.clearance[entry / kHeadings]);
+  }
+  totals.cost += cost;
+  totals.entries += static_cast<std::uint32_t>(sweep.size());
+  totals.clearance = clearance;
+  return true;
+}
+
+}  // namespace
+
+const char* to_string(LocalPlanStatus status) noexcept {
+  switch (status) {
+    case LocalPlanStatus::kMoving: return "moving";
+    case LocalPlanStatus::kNothingSafe: return "nothing safe";
+    case LocalPlanStatus::kNoRoute: return "no route";
+  }
+  return "?";
+}
+
+LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config)
+    : library_(library), config_(config) {
+  const std::size_t side = library.config().cells_per_side;
+  clearance_.assign(side * side, 0);
+}
+
+void LocalPlanner::prepare(const Costmap& costmap) noexcept {
+  const std::size_t side = library_.config().cells_per_side;
+  for (std::size_t cell = 0; cell < side * side; ++cell) {
+    const CellCost* headings = &costmap.cells[cell * kHeadings];
+    bool lethal = false;
+    for (std::size_t h = 0; h < kHeadings; ++h) lethal |= headings[h].cost == kCostLethal;
+    clearance_[cell] = lethal ? 0 : 255;
+  }
+  // The two chamfer passes, each row in two steps: from the row before (independent
+  // cells, which vectorise), then along the row.
+  const auto plus = [](std::uint8_t d, unsigned step) {
+    return static_cast<std::uint8_t>(std::min<unsigned>(255, d + step));
+  };
+  const auto from_row = [&](std::uint8_t* row, const std::uint8_t* other) {
+    for (std::size_t x = 0; x < side; ++x) {
+      std::uint8_t d = std::min(row[x], plus(other[x], kStraight));
+      if (x > 0) d = std::min(d, plus(other[x - 1], kDiagonal));
+      if (x + 1 < side) d = std::min(d, plus(other[x + 1], kDiagonal));
+      row[x] = d;
+    }
+  };
+  for (std::size_t y = 0; y < side; ++y) {
+    std::uint8_t* row = &clearance_[y * side];
+    if (y > 0) from_row(row, row - side);
+    for (std::size_t x = 1; x < side; ++x) row[x] = std::min(row[x], plus(row[x - 1], kStraight));
+  }
+  for (std::size_t y = side; y-- > 0;) {
+    std::uint8_t* row = &clearance_[y * side];
+    if (y + 1 < side) from_row(row, row + side);
+    for (std::size_t x = side - 1; x-- > 0;) row[x] = std::min(row[x], plus(row[x + 1], kStraight));
+  }
+}
+
+LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) noexcept {
+  prepare(costmap);
+  LocalPlan plan;
+  plan.origin = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
+  plan.stamp_ns = costmap.pose.stamp_ns;
+  plan.costmap_sequence = costmap.sequence;
+  const double to_go_now = to_go.at(plan.origin.x_m, plan.origin.y_m);
+  if (!std::isfinite(to_go_now)) return plan;  // kNoRoute
+  plan.status = LocalPlanStatus::kNothingSafe;
+
+  const MotionPrimitiveConfig& limits = library_.config();
+  const double reachable_change = limits.max_accel_mps2 * limits.first_s + 1e-9;
+  const double wanted_clearance = std::max(1e-9, config_.clearance_m / limits.resolution_m * kStraight);
+  const std::size_t continuations = library_.continuations();
+  const ScoringView view{costmap.cells.data(), clearance_.data(),
+                         config_.unknown_cost >= kCostLethal ? std::uint32_t{kCostLethal} : config_.unknown_cost};
+  double best_value = -std::numeric_limits<double>::infinity();
+  for (std::size_t f = 0; f < library_.first_motions(); ++f) {
+    const Twist2D& first = library_.first(f).twist;
+    if (std::abs(first.speed_mps - current.speed_mps) > reachable_change ||
+        std::abs(first.lateral_mps - current.lateral_mps) > reachable_change) {
+      continue;
+    }
+    SweepTotals head;
+    if (!walk(library_.first_sweep(f), view, head)) continue;
+    const double steering = config_.smoothness_weight * std::abs(first.yaw_rate_radps - current.yaw_rate_radps) +
+                            (first.speed_mps < 0 ? config_.reverse_weight : 0.0);
+    std::uint32_t safe = 0, best_k = 0;
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < continuations; ++k) {
+      SweepTotals totals = head;
+      if (!walk(library_.continuation_sweep(f, k), view, totals)) continue;
+      ++safe;
+      const Pose2D end = compose(plan.origin, library_.end(f, k));
+      const double to_go_end = to_go.at(end.x_m, end.y_m);
+      const double progress = std::isfinite(to_go_end) ? (to_go_now - to_go_end) / library_.duration_s(f, k)
+                                                       : -library_.top_speed_mps();
+      const double mean_cost = totals.entries == 0 ? 0.0 : static_cast<double>(totals.cost) / totals.entries / kCostMaxTraversable;
+      const double crowding = std::max(0.0, wanted_clearance - totals.clearance) / wanted_clearance;
+      const double score = progress - config_.cost_weight * mean_cost - config_.clearance_weight * crowding - steering;
+      if (score > best_score) {
+        best_score = score;
+        best_k = static_cast<std::uint32_t>(k);
+      }
+    }
+    if (safe == 0) continue;
+    ++plan.safe_first_motions;
+    const double value = best_score + config_.safe_weight * safe / static_cast<double>(continuations);
+    if (value > best_value) {
+      best_value = value;
+      plan.status = LocalPlanStatus::kMoving;
+      plan.first = static_cast<std::uint32_t>(f);
+      plan.continuation = best_k;
+      plan.safe_continuations = safe;
+      plan.twist = first;
+      plan.score = best_score;
+    }
+  }
+  return plan;
+}
+
+}  // namespace talus::nav

@@ -1,0 +1,79 @@
+#pragma once
+// Local kinodynamic planning (DESIGN.md §3, §7): every motion primitive of the library
+// scored on the latest short-range costmap, and the first motion chosen that has the most
+// safe continuations and the best of them — not a single best path, which a costmap
+// blinder than it looks would make brittle.
+//
+// A primitive is safe when no entry of its sweep is lethal (unknown entries are what the
+// robot's risk posture says: unknown_cost, lethal at 254). Among the safe ones, a score in
+// metres per second:
+//   progress   — how fast it brings the robot down the mid-range cost to go (cost_to_go.hpp)
+//   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
+//   − clearance — up to clearance_weight as its sweep comes closer than clearance_m to a
+//                 lethal cell (the settling counted the footprint; this is margin);
+//   − smoothness — per rad/s of yaw rate away from the current command, and a penalty for
+//                  backing up;
+// and a first motion's value is its best continuation's score plus safe_weight times the
+// share of its continuations that are safe. First motions the platform cannot reach from
+// the current speed within the first motion (max_accel_mps2) are not considered.
+//
+// When no first motion is safe the plan says so — kNothingSafe, the robot stops — and so
+// it does when the robot's own place has no way to the goal (kNoRoute): reasons the
+// health monitor sees. Sized at construction; select() allocates nothing.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "nav/cost_to_go.hpp"
+#include "nav/motion_primitives.hpp"
+#include "nav/planar_motion.hpp"
+#include "nav/short_range_layer.hpp"
+
+namespace talus::nav {
+
+struct LocalPlannerConfig {
+  std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
+  double cost_weight = 0.3;
+  double clearance_m = 0.3;
+  double clearance_weight = 0.3;
+  double smoothness_weight = 0.05;  // per rad/s
+  double reverse_weight = 0.3;
+  double safe_weight = 0.2;
+};
+
+enum class LocalPlanStatus : std::uint8_t { kMoving = 0, kNothingSafe = 1, kNoRoute = 2 };
+const char* to_string(LocalPlanStatus status) noexcept;
+
+struct LocalPlan {
+  LocalPlanStatus status = LocalPlanStatus::kNoRoute;
+  std::uint8_t reserved[3] = {};
+  std::uint32_t first = 0, continuation = 0;  // the primitive chosen
+  std::uint32_t safe_first_motions = 0, safe_continuations = 0;
+  Twist2D twist;       // the first motion's; zero unless moving
+  double score = 0;    // m/s
+  Pose2D origin;       // where the primitive starts: the costmap's pose, odometry frame
+  std::int64_t stamp_ns = 0;  // the costmap's
+  std::uint64_t costmap_sequence = 0;
+};
+
+class LocalPlanner {
+ public:
+  LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config);
+
+  // `costmap`: the fused short-range costmap (the library's grid); `to_go`: the cost to
+  // go, in the odometry frame the costmap's pose is given in; `current`: the command now.
+  LocalPlan select(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) noexcept;
+
+  // Per cell of the last costmap, the distance to the nearest lethal one in half cells (to 255).
+  const std::vector<std::uint8_t>& clearance() const noexcept { return clearance_; }
+  const MotionPrimitiveLibrary& library() const noexcept { return library_; }
+
+ private:
+  void prepare(const Costmap& costmap) noexcept;
+
+  const MotionPrimitiveLibrary& library_;
+  LocalPlannerConfig config_;
+  std::vector<std::uint8_t> clearance_;
+};
+
+}  // namespace talus::nav

@@ -1,0 +1,159 @@
+// The mid-range planner's cost to go: distances on open ground, detours round walls,
+// goals beyond the window, the robot's own cell, and no allocation per plan.
+#include "nav/cost_to_go.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "rt/allocation_counter.hpp"
+
+namespace {
+
+using talus::nav::CellCost;
+using talus::nav::CostToGo;
+using talus::nav::CostToGoConfig;
+using talus::nav::kCostLethal;
+using talus::nav::kHeadings;
+using talus::nav::Pose2D;
+
+constexpr std::size_t kSide = 200;  // 50 m at 0.25 m
+constexpr double kRes = 0.25;
+
+struct Field {
+  CostToGo::CostGrid grid{{kSide, kSide}, kRes, {}};
+  Field() {
+    grid.centre_on({0.0, 0.0});  // cells -100 .. 99: the window spans [-25, 25) m
+    fill(-25, -25, 25, 25, 0);
+  }
+  // Every cell whose centre lies in [x0, x1) x [y0, y1), at every heading.
+  void fill(double x0, double y0, double x1, double y1, std::uint8_t cost) {
+    for (auto iy = grid.lattice(y0); iy < grid.lattice(y1); ++iy) {
+      for (auto ix = grid.lattice(x0); ix < grid.lattice(x1); ++ix) {
+        if (!grid.contains({ix, iy})) continue;
+        auto& cell = grid.at({ix, iy});
+        cell.fill(CellCost{cost, 0});
+      }
+    }
+  }
+};
+
+CostToGoConfig config() {
+  CostToGoConfig c;
+  c.reach_m = 100;  // settle the whole window
+  return c;
+}
+
+TEST(CostToGo, OpenGroundIsTheDistance) {
+  Field f;
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_TRUE(planner.goal_in_window());
+  // 40 straight cells of 0.25 m.
+  EXPECT_NEAR(planner.at(0.125, 0.125), 10.0, 1e-9);
+  // Octile distance: 30 straight and 10 diagonal steps (141 units to a straight step's 100).
+  EXPECT_NEAR(planner.at(0.125, 2.625), (30 + 10 * 1.41) * kRes, 1e-9);
+  EXPECT_NEAR(planner.at(10.125, 0.125), 0.0, 1e-9);
+  // Between cell centres: linear along a straight line.
+  EXPECT_NEAR(planner.at(0.25, 0.125), 10.0 - 0.125, 1e-9);
+}
+
+TEST(CostToGo, CostlyGroundCostsMore) {
+  Field f;
+  f.fill(2, -25, 8, 25, 126);  // half the worst traversable cost: 1 + 2 * 0.5 per metre
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_NEAR(planner.at(0.125, 0.125), 4.0 + 6.0 * 2.0, 1e-9);
+}
+
+TEST(CostToGo, WayLeadsRoundAWallThroughItsGap) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, kCostLethal);  // a wall across the window ...
+  f.fill(5, 10, 5.5, 12, 0);             // ... with a 2 m gap at y = 10 to 12
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  const double straight = 10.0, detour = 2 * std::hypot(5.0, 10.0);
+  EXPECT_GT(planner.at(0.125, 0.125), detour * 0.95);
+  EXPECT_LT(planner.at(0.125, 0.125), detour * 1.1);
+  EXPECT_GT(planner.at(0.125, 0.125), straight * 2);
+  std::array<Pose2D, 400> path{};
+  const std::size_t n = planner.path(0.125, 0.125, path);
+  ASSERT_GT(n, 40u);
+  EXPECT_NEAR(path[n - 1].x_m, 10.125, 1e-9);
+  EXPECT_NEAR(path[n - 1].y_m, 0.125, 1e-9);
+  bool through_gap = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& headings = f.grid.get({f.grid.lattice(path[i].x_m), f.grid.lattice(path[i].y_m)});
+    EXPECT_NE(headings[0].cost, kCostLethal) << "point " << i;
+    through_gap = through_gap || (path[i].x_m > 5 && path[i].x_m < 5.5 && path[i].y_m > 10 && path[i].y_m < 12);
+  }
+  EXPECT_TRUE(through_gap);
+}
+
+TEST(CostToGo, GoalBeyondTheWindowIsReachedThroughItsEdge) {
+  Field f;
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 100.0, 0.125, 0.125, 0.125);
+  EXPECT_FALSE(planner.goal_in_window());
+  // To the edge cell's centre at x = 24.875 on seen ground, then 75.125 m at the unknown rate.
+  EXPECT_NEAR(planner.at(0.125, 0.125), 24.75 + 1.5 * 75.125, 0.01);
+}
+
+TEST(CostToGo, UnseenGroundCostsTheUnknownRate) {
+  CostToGo::CostGrid unknown{{kSide, kSide}, kRes, {}};
+  unknown.centre_on({0.0, 0.0});
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(unknown, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_NEAR(planner.at(0.125, 0.125), 1.5 * 10.0, 1e-9);
+}
+
+TEST(CostToGo, RobotOnALethalCellStillHasAWay) {
+  Field f;
+  f.fill(-0.5, -0.5, 0.5, 0.5, kCostLethal);  // the coarse layer calls the robot's own place lethal
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_TRUE(std::isfinite(planner.at(0.125, 0.125)));
+}
+
+TEST(CostToGo, EnclosedGoalHasNoWay) {
+  Field f;
+  f.fill(8, -2, 12, 2, kCostLethal);
+  f.fill(9, -1, 11, 1, 0);  // a pocket round the goal, walled in
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_EQ(planner.at(0.125, 0.125), std::numeric_limits<double>::infinity());
+  std::array<Pose2D, 8> path{};
+  EXPECT_EQ(planner.path(0.125, 0.125, path), 0u);
+}
+
+TEST(CostToGo, StopsOnceTheRobotsSurroundingsAreSettled) {
+  Field f;
+  CostToGoConfig c = config();
+  c.reach_m = 5;
+  CostToGo near(c, kSide, kRes), whole(config(), kSide, kRes);
+  near.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  whole.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_LT(near.cells_settled(), whole.cells_settled());
+  EXPECT_EQ(whole.cells_settled(), kSide * kSide);
+  // What the local planner reads is the same.
+  for (double x = -4; x <= 4; x += 0.5) {
+    for (double y = -4; y <= 4; y += 0.5) EXPECT_DOUBLE_EQ(near.at(x, y), whole.at(x, y)) << x << ", " << y;
+  }
+}
+
+TEST(CostToGo, PlanningAllocatesNothing) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, kCostLethal);
+  CostToGo planner(config(), kSide, kRes);
+  const std::uint64_t before = talus::rt::allocation_counter::count();
+  talus::rt::allocation_counter::arm();
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, 100.0, 40.0, 0.125, 0.125);
+  talus::rt::allocation_counter::disarm();
+  EXPECT_EQ(talus::rt::allocation_counter::count(), before);
+}
+
+}  // namespace

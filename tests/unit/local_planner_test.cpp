@@ -1,0 +1,188 @@
+// Local primitive selection on hand-made costmaps: progress, the acceleration limit,
+// walls, the risk posture, and the explicit stops.
+#include "nav/local_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "rt/allocation_counter.hpp"
+
+namespace {
+
+using namespace talus::nav;
+
+constexpr std::size_t kSide = 200;
+constexpr double kRes = 0.1;
+
+MotionPrimitiveConfig husky() {
+  MotionPrimitiveConfig c;
+  c.max_speed_mps = 1.0;
+  c.max_accel_mps2 = 1.0;
+  c.max_yaw_rate_radps = std::numbers::pi / 2;
+  c.reverse_speed_mps = 0.3;
+  return c;
+}
+
+// A short-range costmap at `pose`, every cell and heading `cost`.
+Costmap costmap(std::uint8_t cost, const CostmapPose& pose = {}) {
+  Costmap c;
+  c.pose = pose;
+  c.sequence = 7;
+  c.cells.assign(kSide * kSide * kHeadings, CellCost{cost, cost == kCostUnknown ? std::uint8_t{kReasonUnknown} : std::uint8_t{0}});
+  return c;
+}
+
+// The robot on a cell centre of the 0.25 m cost to go.
+constexpr CostmapPose kOnACentre{0.125, 0.125, 0, 0, 0};
+
+// Cells of the robot frame whose centres lie in [x0, x1) x [y0, y1), at every heading.
+void fill(Costmap& c, double x0, double y0, double x1, double y1, std::uint8_t cost) {
+  for (std::size_t cy = 0; cy < kSide; ++cy) {
+    for (std::size_t cx = 0; cx < kSide; ++cx) {
+      const double x = (static_cast<double>(cx) + 0.5) * kRes - 10, y = (static_cast<double>(cy) + 0.5) * kRes - 10;
+      if (x < x0 || x >= x1 || y < y0 || y >= y1) continue;
+      for (std::size_t h = 0; h < kHeadings; ++h) c.cells[(cy * kSide + cx) * kHeadings + h] = {cost, kReasonStep};
+    }
+  }
+}
+
+// The cost to go toward (gx, gy) over open, seen ground (0.25 m cells, 50 m), with a
+// lethal rectangle [x0, x1) x [y0, y1) where given.
+struct ToGo {
+  CostToGo::CostGrid grid{{200, 200}, 0.25, {}};
+  CostToGo planner{CostToGoConfig{}, 200, 0.25};
+  ToGo(double gx, double gy, double x0 = 0, double y0 = 0, double x1 = 0, double y1 = 0) {
+    grid.centre_on({0.0, 0.0});
+    for (auto iy = grid.origin()[1]; iy < grid.origin()[1] + 200; ++iy) {
+      for (auto ix = grid.origin()[0]; ix < grid.origin()[0] + 200; ++ix) {
+        const bool wall = ix >= grid.lattice(x0) && ix < grid.lattice(x1) && iy >= grid.lattice(y0) && iy < grid.lattice(y1);
+        grid.at({ix, iy}).fill(wall ? CellCost{kCostLethal, kReasonStep} : CellCost{0, 0});
+      }
+    }
+    planner.plan(grid, gx, gy, 0.0, 0.0);
+  }
+};
+
+struct Planner {
+  MotionPrimitiveLibrary library;
+  LocalPlanner planner;
+  explicit Planner(const MotionPrimitiveConfig& m = husky(), const LocalPlannerConfig& c = {}) : library(m), planner(library, c) {}
+};
+
+TEST(LocalPlanner, OpenGroundGoesStraightAtFullSpeed) {
+  Planner p;
+  const ToGo to_go(8.125, 0.125);  // a cell centre of the cost to go, level with the robot
+  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
+  EXPECT_EQ(plan.safe_continuations, 11u);
+  // From 1 m/s every forward speed and the turns on the spot are within reach, reversing is not.
+  EXPECT_EQ(plan.safe_first_motions, 4u * 31 + 4);
+  EXPECT_EQ(plan.costmap_sequence, 7u);
+  // 3 m in 3 s straight down the cost to go.
+  EXPECT_NEAR(plan.score, 1.0, 0.02);
+}
+
+TEST(LocalPlanner, FromRestNoFasterThanTheAccelerationAllows) {
+  MotionPrimitiveConfig m = husky();
+  m.max_accel_mps2 = 0.5;
+  Planner p(m);
+  const ToGo to_go(8.125, 0.125);
+  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.planner, {});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 0.5);
+  EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
+}
+
+TEST(LocalPlanner, SteersThroughTheGapBesideAWall) {
+  Planner p;
+  Costmap c = costmap(0);
+  fill(c, 2.0, -10, 2.5, 0.8, kCostLethal);  // a wall ahead; the way past it is on the left
+  const ToGo to_go(8, 0, 2.0, -25, 2.5, 0.75);  // and the mid range sees it too
+  const LocalPlan plan = p.planner.select(c, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_GT(plan.twist.yaw_rate_radps, 0.0);
+  // The whole primitive keeps its centre off the wall's cells.
+  for (double t = 0; t <= p.library.duration_s(plan.first, plan.continuation); t += 0.02) {
+    const Pose2D q = p.library.pose_at(plan.first, plan.continuation, t);
+    EXPECT_FALSE(q.x_m >= 1.95 && q.x_m < 2.55 && q.y_m < 0.85) << "t " << t << ": " << q.x_m << ", " << q.y_m;
+  }
+}
+
+TEST(LocalPlanner, NothingSafeIsAStopWithItsReason) {
+  Planner p;
+  const ToGo to_go(8, 0);
+  const LocalPlan plan = p.planner.select(costmap(kCostLethal), to_go.planner, {0.5, 0, 0});
+  EXPECT_EQ(plan.status, LocalPlanStatus::kNothingSafe);
+  EXPECT_STREQ(to_string(plan.status), "nothing safe");
+  EXPECT_EQ(plan.twist, Twist2D{});
+  EXPECT_EQ(plan.safe_first_motions, 0u);
+}
+
+TEST(LocalPlanner, UnknownGroundIsWhatTheRiskPostureSays) {
+  const ToGo to_go(8, 0);
+  Planner bold;
+  EXPECT_EQ(bold.planner.select(costmap(kCostUnknown), to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kMoving);
+  LocalPlannerConfig cautious;
+  cautious.unknown_cost = kCostLethal;
+  Planner careful(husky(), cautious);
+  EXPECT_EQ(careful.planner.select(costmap(kCostUnknown), to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kNothingSafe);
+}
+
+TEST(LocalPlanner, GoalBehindTurnsTowardIt) {
+  Planner p;
+  const ToGo to_go(-8, 0);
+  const LocalPlan plan = p.planner.select(costmap(0), to_go.planner, {});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_NE(plan.twist.yaw_rate_radps, 0.0);
+  const Pose2D end = p.library.end(plan.first, plan.continuation);
+  EXPECT_LT(to_go.planner.at(end.x_m, end.y_m), to_go.planner.at(0, 0));
+}
+
+TEST(LocalPlanner, PrimitivesStartAtTheCostmapsPose) {
+  Planner p;
+  // The robot at (3, 1) facing +y; the goal 8 m along +y. Straight ahead is +y.
+  const CostmapPose pose{3.0, 1.0, std::numbers::pi / 2, 123'000'000, 0.0};
+  const ToGo to_go(3, 9);
+  const LocalPlan plan = p.planner.select(costmap(0, pose), to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
+  EXPECT_EQ(plan.stamp_ns, 123'000'000);
+  EXPECT_DOUBLE_EQ(plan.origin.x_m, 3.0);
+  EXPECT_DOUBLE_EQ(plan.origin.yaw_rad, std::numbers::pi / 2);
+}
+
+TEST(LocalPlanner, NoWayToTheGoalIsNoRoute) {
+  Planner p;
+  ToGo to_go(8, 0);
+  // Wall the goal in and plan again.
+  for (auto iy = to_go.grid.lattice(-2.0); iy < to_go.grid.lattice(2.0); ++iy) {
+    for (auto ix = to_go.grid.lattice(6.0); ix < to_go.grid.lattice(10.0); ++ix) {
+      const bool pocket = ix >= to_go.grid.lattice(7.0) && ix < to_go.grid.lattice(9.0) && iy >= to_go.grid.lattice(-1.0) &&
+                          iy < to_go.grid.lattice(1.0);
+      if (!pocket) to_go.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonStep});
+    }
+  }
+  to_go.planner.plan(to_go.grid, 8, 0, 0, 0);
+  const LocalPlan plan = p.planner.select(costmap(0), to_go.planner, {0.5, 0, 0});
+  EXPECT_EQ(plan.status, LocalPlanStatus::kNoRoute);
+  EXPECT_EQ(plan.twist, Twist2D{});
+}
+
+TEST(LocalPlanner, SelectingAllocatesNothing) {
+  Planner p;
+  Costmap c = costmap(0);
+  fill(c, 2.0, -10, 2.5, 0.8, kCostLethal);
+  const ToGo to_go(8, 0);
+  const std::uint64_t before = talus::rt::allocation_counter::count();
+  talus::rt::allocation_counter::arm();
+  const LocalPlan plan = p.planner.select(c, to_go.planner, {1.0, 0, 0});
+  talus::rt::allocation_counter::disarm();
+  EXPECT_EQ(talus::rt::allocation_counter::count(), before);
+  EXPECT_EQ(plan.status, LocalPlanStatus::kMoving);
+}
+
+}  // namespace
