@@ -40,3 +40,38 @@ ground_segmentation:         # line fit in polar segments (nav/ground_segmentati
   max_fit_error_m: 0.06
   max_jump_m: 0.05
   below_ground_m: 0.15       # ground this far below the line is still ground
+
+local_planner:               # motion primitives scored on the short range (nav/local_planner.hpp)
+  speeds: 4                  # forward speeds, evenly up to the robot's top speed
+  curvatures: 31             # of each first motion; never tighter than the robot turns
+  continuations: 11          # after each first motion
+  turn_rates: 2              # turns on the spot each way, where the robot can
+  lateral_speeds: 2          # sideways speeds each way, legged robots only
+  first_s: 1.0               # the first motion; the continuation fills the horizon
+  min_horizon_s: 2.0         # the horizon grows with speed between these
+  max_horizon_s: 4.0
+  reach_fraction: 0.8        # no primitive reaches beyond this share of the short range
+  reverse_speed_fraction: 0.3   # of the top speed (wheels and tracks; 0: never back up)
+  lateral_speed_fraction: 0.5   # of the top speed (legged)
+  unknown_cost: 100          # the risk posture: what an unseen cell costs (254: never enter one)
+  unknown_near_lethal_m: 0.5 # ... but lethal this close to a lethal cell (the near side of a wall)
+  cost_weight: 0.3           # the score's terms, in m/s of progress: the worst traversable cost
+  clearance_m: 0.5           #   closer than this to a lethal cell ...
+  clearance_weight: 0.5      #   ... costs up to this
+  smoothness_weight: 0.05    #   per rad/s of yaw rate away from the current command
+  reverse_weight: 0.3        #   backing up
+  safe_weight: 0.2           #   all continuations safe, against none
+  waypoint_tolerance_m: 0.75 # a waypoint is reached this close
+
+mid_range_planner:           # the cost to go on the mid-range grid (nav/cost_to_go.hpp)
+  cost_weight: 2.0           # a cell of the worst traversable cost costs 1 + this per metre
+  unknown_factor: 1.5        # an unseen cell's cost per metre
+  free_radius_m: 1.0         # never lethal this close to the robot
+
+tracking:                    # following the chosen primitive (nav/primitive_tracker.hpp)
+  k_along: 1.0
+  k_cross: 2.0
+  k_yaw: 2.0
+  k_turn: 1.0
+  k_cross_lateral: 1.0
+  max_age_s: 0.6             # an older plan is not followed: stop

@@ -36,25 +36,37 @@ tasks:
     offset: 2
     budget_us: 14000
     order: 2
+  - name: local_planner    # the primitives scored on the new costmap; the plan to track
+    group: sensing
+    divisor: 5
+    offset: 2
+    budget_us: 1000        # 0.45 ms (bench_planning)
+    order: 3
   - name: mid_range_scans  # each labelled scan and its pose into the mid-range window
     group: sensing
     divisor: 5
     offset: 2
     budget_us: 1000
-    order: 3
+    order: 4
   - name: long_range       # each scan into the occupancy volume; the wall grid
     group: sensing
     divisor: 5
     offset: 3
     budget_us: 8000        # tunnels: near walls make many rays; a 1 m climb re-projects every column
-    order: 4
+    order: 5
   - name: mid_range        # the window settled coarsely into the 50 m grid, at 2 Hz
     group: sensing
     divisor: 25
     offset: 4
     budget_us: 16000       # the VLP-16 mine: 14 ms median, 20 ms at the 99th percentile
-    order: 5
-  - name: drive            # the body velocity to drive at (50 Hz)
+    order: 6
+  - name: mid_range_planner  # the cost to go toward the route's waypoint, at 2 Hz, in an
+    group: sensing           # instance of its own (mid_range fills its)
+    divisor: 25
+    offset: 9
+    budget_us: 8000
+    order: 7
+  - name: drive            # the body velocity to drive at (50 Hz): the plan tracked
     group: control
     divisor: 2
     budget_us: 1000

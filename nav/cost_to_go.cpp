@@ -63,7 +63,8 @@ void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, dou
       const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
       const CellCost c = worst_of(headings);
       std::uint16_t& step = step_[v * side_ + u];
-      if (c.cost == kCostLethal) step = 0;
+      if (c.cost == kCostLethal && (c.reasons & ~kReasonRoughness) == 0) step = hardest;  // see the header
+      else if (c.cost == kCostLethal) step = 0;
       else if (c.cost == kCostUnknown) step = unknown;
       else step = units(1 + config_.cost_weight * c.cost / kCostMaxTraversable);
     }
@@ -90,22 +91,27 @@ void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, dou
     ++queued;
     current = std::min(current, d);
   };
+  // The goal, and every edge cell at the unknown rate on to it: beyond the window nothing
+  // is known, so a way may leave it and come back (a tunnel that turns outside it).
   const std::uint32_t goal = cell_at(goal_x_m, goal_y_m);
   goal_in_window_ = goal != kNone;
-  if (goal_in_window_) {
-    seed(goal, 0);  // even on a lethal cell: the way leads up to it
-  } else {
-    for (std::size_t v = 0; v < side_; ++v) {
-      for (std::size_t u = 0; u < side_; ++u) {
-        if (u != 0 && v != 0 && u != side_ - 1 && v != side_ - 1) continue;
-        const auto cell = static_cast<std::uint32_t>(v * side_ + u);
-        if (step_[cell] == 0) continue;
-        const double x = (static_cast<double>(origin_[0]) + static_cast<double>(u) + 0.5) * resolution_m_;
-        const double y = (static_cast<double>(origin_[1]) + static_cast<double>(v) + 0.5) * resolution_m_;
-        const double cells_on = std::hypot(goal_x_m - x, goal_y_m - y) / resolution_m_;
-        seed(cell, static_cast<std::uint32_t>(std::lround(config_.unknown_factor * kUnitsPerCell * cells_on)));
-      }
+  for (std::size_t v = 0; v < side_; ++v) {
+    for (std::size_t u = 0; u < side_; ++u) {
+      if (u != 0 && v != 0 && u != side_ - 1 && v != side_ - 1) continue;
+      const auto cell = static_cast<std::uint32_t>(v * side_ + u);
+      if (step_[cell] == 0 || cell == goal) continue;
+      const double x = (static_cast<double>(origin_[0]) + static_cast<double>(u) + 0.5) * resolution_m_;
+      const double y = (static_cast<double>(origin_[1]) + static_cast<double>(v) + 0.5) * resolution_m_;
+      const double cells_on = std::hypot(goal_x_m - x, goal_y_m - y) / resolution_m_;
+      seed(cell, static_cast<std::uint32_t>(std::lround(config_.unknown_factor * kUnitsPerCell * cells_on)));
     }
+  }
+  if (goal_in_window_) {
+    if (distance_[goal] != kInfinite) {
+      unlink(goal);
+      --queued;
+    }
+    seed(goal, 0);  // even on a lethal cell: the way leads up to it
   }
 
   const auto reach_units = static_cast<std::uint32_t>(std::max<double>(hardest, unknown) * config_.reach_m / resolution_m_);

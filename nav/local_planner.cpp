@@ -22,17 +22,22 @@ struct ScoringView {
   const CellCost* cells;
   const std::uint8_t* clearance;
   std::uint32_t unknown_cost;
+  std::uint32_t unknown_near_lethal;  // half cells: closer, an unknown entry is lethal
 };
 
 // Adds a sweep's entries to `totals`; false at the first lethal one.
 bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTotals& totals) noexcept {
   std::uint32_t cost = 0, clearance = totals.clearance;
   for (const std::uint32_t entry : sweep) {
-    const std::uint32_t c = view.cells[entry].cost;
-    const std::uint32_t judged = c == kCostUnknown ? view.unknown_cost : c;
+    const CellCost cell = view.cells[entry];
+    const std::uint32_t c = cell.cost, near = view.clearance[entry / kHeadings];
+    const bool overhang = (cell.reasons & kReasonNegative) != 0;  // ground round it, not under it
+    const std::uint32_t judged = c != kCostUnknown                              ? c
+                                 : overhang || near < view.unknown_near_lethal ? kCostLethal
+                                                                               : view.unknown_cost;
     if (judged == kCostLethal) return false;
     cost += judged;
-    clearance = std::min<std::uint32_t>(clearance, view.clearance[entry / kHeadings]);
+    clearance = std::min(clearance, near);
   }
   totals.cost += cost;
   totals.entries += static_cast<std::uint32_t>(sweep.size());
@@ -105,7 +110,8 @@ LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo& to_go, co
   const double wanted_clearance = std::max(1e-9, config_.clearance_m / limits.resolution_m * kStraight);
   const std::size_t continuations = library_.continuations();
   const ScoringView view{costmap.cells.data(), clearance_.data(),
-                         config_.unknown_cost >= kCostLethal ? std::uint32_t{kCostLethal} : config_.unknown_cost};
+                         config_.unknown_cost >= kCostLethal ? std::uint32_t{kCostLethal} : config_.unknown_cost,
+                         static_cast<std::uint32_t>(std::lround(config_.unknown_near_lethal_m / limits.resolution_m * kStraight))};
   double best_value = -std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < library_.first_motions(); ++f) {
     const Twist2D& first = library_.first(f).twist;
@@ -113,6 +119,7 @@ LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo& to_go, co
         std::abs(first.lateral_mps - current.lateral_mps) > reachable_change) {
       continue;
     }
+    ++plan.admissible_first_motions;
     SweepTotals head;
     if (!walk(library_.first_sweep(f), view, head)) continue;
     const double steering = config_.smoothness_weight * std::abs(first.yaw_rate_radps - current.yaw_rate_radps) +

@@ -5,8 +5,12 @@
 // blinder than it looks would make brittle.
 //
 // A primitive is safe when no entry of its sweep is lethal (unknown entries are what the
-// robot's risk posture says: unknown_cost, lethal at 254). Among the safe ones, a score in
-// metres per second:
+// robot's risk posture says: unknown_cost, lethal at 254 — but lethal within
+// unknown_near_lethal_m of a lethal cell, where the unseen is most likely more of the
+// obstacle (a sparse lidar does not see the near side of a wall beside it), and lethal
+// where the settling found ground around the footprint but not under part of it, the
+// negative reason: a rim, a drop, a hole). Among the
+// safe ones, a score in metres per second:
 //   progress   — how fast it brings the robot down the mid-range cost to go (cost_to_go.hpp)
 //   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
 //   − clearance — up to clearance_weight as its sweep comes closer than clearance_m to a
@@ -33,6 +37,7 @@ namespace talus::nav {
 
 struct LocalPlannerConfig {
   std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
+  double unknown_near_lethal_m = 0.5;
   double cost_weight = 0.3;
   double clearance_m = 0.3;
   double clearance_weight = 0.3;
@@ -49,6 +54,7 @@ struct LocalPlan {
   std::uint8_t reserved[3] = {};
   std::uint32_t first = 0, continuation = 0;  // the primitive chosen
   std::uint32_t safe_first_motions = 0, safe_continuations = 0;
+  std::uint32_t admissible_first_motions = 0;  // within reach of the current speed
   Twist2D twist;       // the first motion's; zero unless moving
   double score = 0;    // m/s
   Pose2D origin;       // where the primitive starts: the costmap's pose, odometry frame

@@ -83,8 +83,10 @@ int sim_command(int argc, char** argv) {
                  "Runs the navigation executive closed loop against the simulated platform: a world\n"
                  "(terrain, obstacles, a lidar emitting real VLP-16 packets, odometry sources) and a\n"
                  "robot that drives through its CiA 402 drives (emulated on a virtual CAN bus), settles\n"
-                 "and can tip over, collide, fall or get stuck. Until the planners exist, the robot\n"
-                 "tracks the route the world's scripted drive traces.\n"
+                 "and can tip over, collide, fall or get stuck. By default the robot tracks the route\n"
+                 "the world's scripted drive traces; with --drive planned it drives itself to the\n"
+                 "world's goals (a cost to go on the mid-range costmap, motion primitives scored on\n"
+                 "the short-range one, the chosen one tracked), which does not yet finish every world.\n"
                  "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png,\n"
                  "DIR/hazards.pgm (the platform's ground-truth hazards) and DIR/short_range.png (the\n"
                  "last short-range costmap beside the ground truth).",
@@ -97,13 +99,14 @@ int sim_command(int argc, char** argv) {
                   {"--sim-config", "FILE", "sensor and physics configuration (default config/sim.yaml)"},
                   {"--navigation", "FILE", "the navigation stack's knobs (default config/navigation.yaml)"},
                   {"--schedule", "FILE", "task table (default config/schedule.yaml)"},
+                  {"--drive", "scripted|planned", "who drives: the world's script, tracked (default), or the planners"},
                   {"--no-verify", "", "skip the replay verification after recording"}});
   if (!cl.parse(argc, argv)) return 0;
   talus::platform::cli::RecordRequest request = recording_request("sim", cl);
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
   talus::platform::sim::add_sim_documents(
       request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), cl.value_or("--sim-config", ""),
-                       cl.value_or("--navigation", ""), cl.value_or("--schedule", "")});
+                       cl.value_or("--navigation", ""), cl.value_or("--schedule", ""), cl.value_or("--drive", "scripted")});
   return talus::platform::cli::record_run(request);
 }
 

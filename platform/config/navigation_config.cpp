@@ -10,7 +10,8 @@ namespace talus::platform {
 namespace {
 
 void allow_sections(const ConfigReader& r) {
-  r.allow_only(r.root(), "", {"short_range", "mid_range", "long_range", "ground_segmentation"});
+  r.allow_only(r.root(), "", {"short_range", "mid_range", "long_range", "ground_segmentation", "local_planner",
+                              "mid_range_planner", "tracking"});
 }
 
 // What every layer's settling takes from the robot.

@@ -144,12 +144,19 @@ void LidarIngestTask::step(const rt::TaskContext& context) {
   output_.publish(context, summary_);
 }
 
+DriveCommandTask::DriveCommandTask(rt::Journal& journal, rt::LiveSink* sink)
+    : port_(journal, "drive_command", "drive", sink), output_(journal, "drive_state", "drive") {}
+
+void DriveCommandTask::command(const rt::TaskContext& context, const DriveState& state) {
+  done_ = state.done != 0;
+  const auto bytes = drivers::encode_body_velocity({state.speed_mps, state.lateral_mps, state.yaw_rate_radps}, sequence_++);
+  port_.emit(context, bytes);
+  output_.publish(context, state);
+}
+
 DriveTask::DriveTask(rt::Journal& journal, std::vector<nav::RoutePoint> route,
                      const rt::RecordedChannel<PoseEstimate>& pose, rt::LiveSink* sink)
-    : follower_(std::move(route), {}),
-      pose_(pose),
-      port_(journal, "drive_command", "drive", sink),
-      output_(journal, "drive_state", "drive") {}
+    : DriveCommandTask(journal, sink), follower_(std::move(route), {}), pose_(pose) {}
 
 void DriveTask::step(const rt::TaskContext& context) {
   PoseEstimate pose{};
@@ -158,11 +165,8 @@ void DriveTask::step(const rt::TaskContext& context) {
   if (pose_.read(context, pose) && pose.source != 0) {
     const nav::RouteCommand c = follower_.update({pose.x_m, pose.y_m, pose.yaw_rad});
     state = {c.speed_mps, 0.0, c.yaw_rate_radps, static_cast<std::uint32_t>(follower_.progress()), c.done ? 1u : 0u};
-    done_ = c.done;
   }
-  const auto bytes = drivers::encode_body_velocity({state.speed_mps, state.lateral_mps, state.yaw_rate_radps}, sequence_++);
-  port_.emit(context, bytes);
-  output_.publish(context, state);
+  command(context, state);
 }
 
 }  // namespace talus::platform::sim

@@ -42,7 +42,7 @@ struct ScanSummary {
 
 struct DriveState {
   double speed_mps, lateral_mps, yaw_rate_radps;
-  std::uint32_t route_point;  // progress along the route
+  std::uint32_t route_point;  // progress along the route: its point (scripted), its waypoint (planned)
   std::uint32_t done;
 };
 
@@ -106,24 +106,39 @@ class LidarIngestTask final : public rt::Task {
   rt::RecordedChannel<ScanSummary> output_;
 };
 
+// What a drive task — scripted or planned — hands the control group at each step: the
+// body twist with the route's progress, as the channel can_control reads and as the
+// TDC1 datagram the legged controller (and the simulator's steering) takes.
+class DriveCommandTask : public rt::Task {
+ public:
+  DriveCommandTask(rt::Journal& journal, rt::LiveSink* sink);
+  rt::RecordedChannel<DriveState>& output() noexcept { return output_; }
+  const rt::RecordedChannel<DriveState>& output() const noexcept { return output_; }
+  bool done() const noexcept { return done_; }
+
+ protected:
+  void command(const rt::TaskContext& context, const DriveState& state);
+
+ private:
+  rt::OutputPort port_;
+  std::uint32_t sequence_ = 0;
+  bool done_ = false;
+  rt::RecordedChannel<DriveState> output_;
+};
+
 // Drives the world's scripted route: the path its velocity script traces, tracked by pure
 // pursuit on the pose estimate at the script's speeds, so that slip in mud or on a slope
 // does not carry the robot off it (an open-loop script would). Stops at the route's end.
-class DriveTask final : public rt::Task {
+// What the traversability evaluation drives; `talus sim --drive scripted`.
+class DriveTask final : public DriveCommandTask {
  public:
   DriveTask(rt::Journal& journal, std::vector<nav::RoutePoint> route,
             const rt::RecordedChannel<PoseEstimate>& pose, rt::LiveSink* sink);
   void step(const rt::TaskContext& context) override;
-  rt::RecordedChannel<DriveState>& output() noexcept { return output_; }
-  bool done() const noexcept { return done_; }
 
  private:
   nav::RouteFollower follower_;
-  bool done_ = false;
   const rt::RecordedChannel<PoseEstimate>& pose_;
-  rt::OutputPort port_;
-  std::uint32_t sequence_ = 0;
-  rt::RecordedChannel<DriveState> output_;
 };
 
 }  // namespace talus::platform::sim

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "platform/config/navigation_config.hpp"
+#include "platform/config/planning_config.hpp"
 #include "platform/sim/costmap_render.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
@@ -57,9 +58,10 @@ std::string json_string(const char* text) {
 }  // namespace
 
 const std::vector<std::string>& SimApp::task_names() {
-  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest", "short_range",
-                                                 "mid_range_scans", "mid_range",       "long_range",
-                                                 "drive",           "can_control",     rt::HealthTask::kName};
+  static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest",      "short_range",
+                                                 "local_planner",   "mid_range_scans",   "mid_range",
+                                                 "long_range",      "mid_range_planner", "drive",
+                                                 "can_control",     rt::HealthTask::kName};
   return names;
 }
 
@@ -71,12 +73,22 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   const RunDocument& robot = header.document("robot");
   const RunDocument& urdf = header.document("urdf");
   const RunDocument& navigation = header.document("navigation");
+  const RunDocument& drive_document = header.document("drive");
+  // As written; a log gives its documents back each ended by a line break.
+  const std::string drive = drive_document.text.substr(0, drive_document.text.find_last_not_of('\n') + 1);
+  if (drive != "planned" && drive != "scripted") {
+    throw ConfigException({{drive_document.file, 0}, "drive", "'" + drive + "': scripted or planned"});
+  }
+  scripted_ = drive == "scripted";
   schedule_ = load_validated_schedule(table.text, table.file, task_names());
   require_chain(schedule_, table.file, "odometry_ingest", "lidar_ingest");
   require_chain(schedule_, table.file, "lidar_ingest", "short_range");
   require_chain(schedule_, table.file, "short_range", "mid_range_scans");
   require_one_thread(schedule_, table.file, "mid_range_scans", "mid_range");
   require_chain(schedule_, table.file, "lidar_ingest", "long_range");
+  require_chain(schedule_, table.file, "short_range", "local_planner");
+  require_one_thread(schedule_, table.file, "mid_range", "mid_range_planner");
+  require_one_thread(schedule_, table.file, "mid_range_planner", "local_planner");
   if (schedule_.tasks[*schedule_.find_task("drive")].group != schedule_.tasks[*schedule_.find_task("can_control")].group) {
     throw ConfigException({{table.file, 0}, "tasks.can_control",
                            "commands the drives as drive does: both must be in one rate group, which the simulator "
@@ -106,10 +118,23 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                               *short_range_);
   long_range_ = std::make_unique<LongRangeTask>(journal, parse_long_range_config(navigation.text, navigation.file),
                                                 robot_, *lidar_, *odometry_);
-  std::vector<nav::RoutePoint> route;
-  for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
-  drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
-                                       live ? &platform_->drive() : nullptr);
+  const PlanningConfig planning = parse_planning_config(navigation.text, navigation.file, robot_);
+  primitives_ = std::make_unique<nav::MotionPrimitiveLibrary>(planning.primitives);
+  std::vector<nav::Pose2D> waypoints;
+  for (const Pose2& goal : world_info_.goals) waypoints.push_back({goal.x_m, goal.y_m, goal.yaw_rad});
+  route_ = std::make_unique<nav::WaypointRoute>(std::move(waypoints), planning.waypoint_tolerance_m);
+  mid_range_planner_ = std::make_unique<MidRangePlannerTask>(planning.mid_range, *mid_range_, *route_);
+  local_planner_ = std::make_unique<LocalPlannerTask>(journal, *primitives_, planning.local, *short_range_,
+                                                      *mid_range_planner_, *route_);
+  if (scripted_) {
+    std::vector<nav::RoutePoint> route;
+    for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});
+    drive_ = std::make_unique<DriveTask>(journal, std::move(route), odometry_->output(),
+                                         live ? &platform_->drive() : nullptr);
+  } else {
+    drive_ = std::make_unique<TrackingTask>(journal, *primitives_, planning.tracking, local_planner_->output(),
+                                            odometry_->output(), live ? &platform_->drive() : nullptr);
+  }
   const std::int64_t can_period_ns = schedule_.tasks[*schedule_.find_task("can_control")].period_ns;
   can_control_ = std::make_unique<CanControlTask>(journal, robot_, can_period_ns, drive_->output(),
                                                   live ? platform_->can_received() : nullptr,
@@ -120,14 +145,17 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
+  local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
 
   executive_ = std::make_unique<rt::Executive>(
       schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
                                                      {"lidar_ingest", lidar_.get()},
                                                      {"short_range", short_range_.get()},
+                                                     {"local_planner", local_planner_.get()},
                                                      {"mid_range_scans", &mid_range_->scans()},
                                                      {"mid_range", mid_range_.get()},
                                                      {"long_range", long_range_.get()},
+                                                     {"mid_range_planner", mid_range_planner_.get()},
                                                      {"drive", drive_.get()},
                                                      {"can_control", can_control_.get()},
                                                      {rt::HealthTask::kName, health_.get()}}));
@@ -224,6 +252,13 @@ std::string SimApp::summary_fields() const {
                   master->counters().foreign_frames, malformed);
     text += buffer;
   }
+  const PlanState& plans = local_planner_->state();
+  std::snprintf(buffer, sizeof buffer,
+                ",\n  \"drive\": \"%s\",\n  \"plans\": %" PRIu64 ",\n  \"plans_nothing_safe\": %" PRIu64
+                ",\n  \"plans_no_route\": %" PRIu64 ",\n  \"primitives\": %zu",
+                scripted_ ? "scripted" : "planned", plans.plans, plans.nothing_safe, plans.no_route,
+                primitives_->primitives());
+  text += buffer;
   text += ",\n  \"failures\": [";
   for (std::size_t i = 0; i < failures; ++i) {
     const Failure& f = robot.failures()[i];

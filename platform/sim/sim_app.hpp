@@ -12,6 +12,7 @@
 #include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
 #include "platform/sim/navigation_tasks.hpp"
+#include "platform/sim/planning_tasks.hpp"
 #include "platform/sim/short_range_task.hpp"
 #include "platform/sim/sim_config.hpp"
 #include "platform/sim/sim_platform.hpp"
@@ -55,7 +56,12 @@ class SimApp final : public Application {
   std::unique_ptr<ShortRangeTask> short_range_;
   std::unique_ptr<MidRangeTask> mid_range_;
   std::unique_ptr<LongRangeTask> long_range_;
-  std::unique_ptr<DriveTask> drive_;
+  std::unique_ptr<nav::MotionPrimitiveLibrary> primitives_;
+  std::unique_ptr<nav::WaypointRoute> route_;
+  std::unique_ptr<MidRangePlannerTask> mid_range_planner_;
+  std::unique_ptr<LocalPlannerTask> local_planner_;
+  std::unique_ptr<DriveCommandTask> drive_;  // tracking the plan, or the scripted drive
+  bool scripted_ = false;
   std::unique_ptr<CanControlTask> can_control_;
   std::unique_ptr<rt::HealthTask> health_;
   std::unique_ptr<rt::Executive> executive_;

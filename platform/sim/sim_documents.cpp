@@ -20,6 +20,7 @@ void add_sim_documents(RunHeader& header, const SimDocuments& documents) {
   header.add("robot", robot.yaml_file, robot.yaml_text);
   header.add("urdf", robot.urdf_file, robot.urdf_text);
   add_file("navigation", or_default(documents.navigation, "navigation.yaml"));
+  header.add("drive", "--drive", documents.drive);
 }
 
 }  // namespace talus::platform::sim

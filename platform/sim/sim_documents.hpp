@@ -14,9 +14,10 @@ struct SimDocuments {
   std::string sim_config;       // paths; empty: the file of that name in config/
   std::string navigation;
   std::string schedule;
+  std::string drive = "scripted";  // the world's scripted drive, tracked; or "planned"
 };
 
-// Adds the documents to `header`. Throws ConfigException naming a file it cannot read.
+// Adds the documents to `header` (the drive as a document of its own, "drive"). Throws ConfigException naming a file it cannot read.
 void add_sim_documents(RunHeader& header, const SimDocuments& documents);
 
 }  // namespace talus::platform::sim

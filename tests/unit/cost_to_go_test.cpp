@@ -18,6 +18,8 @@ using talus::nav::CostToGo;
 using talus::nav::CostToGoConfig;
 using talus::nav::kCostLethal;
 using talus::nav::kHeadings;
+using talus::nav::kReasonRoughness;
+using talus::nav::kReasonStep;
 using talus::nav::Pose2D;
 
 constexpr std::size_t kSide = 200;  // 50 m at 0.25 m
@@ -29,13 +31,13 @@ struct Field {
     grid.centre_on({0.0, 0.0});  // cells -100 .. 99: the window spans [-25, 25) m
     fill(-25, -25, 25, 25, 0);
   }
-  // Every cell whose centre lies in [x0, x1) x [y0, y1), at every heading.
+  // Every cell whose centre lies in [x0, x1) x [y0, y1), at every heading (lethal for a step).
   void fill(double x0, double y0, double x1, double y1, std::uint8_t cost) {
     for (auto iy = grid.lattice(y0); iy < grid.lattice(y1); ++iy) {
       for (auto ix = grid.lattice(x0); ix < grid.lattice(x1); ++ix) {
         if (!grid.contains({ix, iy})) continue;
         auto& cell = grid.at({ix, iy});
-        cell.fill(CellCost{cost, 0});
+        cell.fill(CellCost{cost, cost == kCostLethal ? std::uint8_t{kReasonStep} : std::uint8_t{0}});
       }
     }
   }
@@ -93,6 +95,18 @@ TEST(CostToGo, WayLeadsRoundAWallThroughItsGap) {
   EXPECT_TRUE(through_gap);
 }
 
+TEST(CostToGo, GroundLethalForRoughnessAloneCostsTheMostAndIsCrossed) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, 0);
+  for (auto iy = f.grid.lattice(-25.0); iy < f.grid.lattice(25.0); ++iy) {
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) f.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonRoughness});
+  }
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  // Two cells at 1 + 2 per metre instead of 1: 10 m + 2 x 0.25 x 2.
+  EXPECT_NEAR(planner.at(0.125, 0.125), 11.0, 1e-9);
+}
+
 TEST(CostToGo, GoalBeyondTheWindowIsReachedThroughItsEdge) {
   Field f;
   CostToGo planner(config(), kSide, kRes);
@@ -118,10 +132,24 @@ TEST(CostToGo, RobotOnALethalCellStillHasAWay) {
   EXPECT_TRUE(std::isfinite(planner.at(0.125, 0.125)));
 }
 
-TEST(CostToGo, EnclosedGoalHasNoWay) {
+TEST(CostToGo, WalledInGoalIsApproachedFromBeyondTheWindow) {
   Field f;
   f.fill(8, -2, 12, 2, kCostLethal);
-  f.fill(9, -1, 11, 1, 0);  // a pocket round the goal, walled in
+  f.fill(9, -1, 11, 1, 0);  // a pocket round the goal, walled in within the window
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  // Nothing inside the window leads there; what lies beyond it is unknown: out through the
+  // east edge (x = 24.875, the nearest to the goal), round the pocket's wall on the way,
+  // and back to the goal at the unknown rate.
+  const double edge = 24.75 + 1.5 * (24.875 - 10.125);
+  EXPECT_GT(planner.at(0.125, 0.125), edge);
+  EXPECT_LT(planner.at(0.125, 0.125), 1.05 * edge);
+}
+
+TEST(CostToGo, WalledInRobotHasNoWay) {
+  Field f;
+  f.fill(-3, -3, 3, 3, kCostLethal);
+  f.fill(-2, -2, 2, 2, 0);  // the robot's pocket, beyond the free radius
   CostToGo planner(config(), kSide, kRes);
   planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
   EXPECT_EQ(planner.at(0.125, 0.125), std::numeric_limits<double>::infinity());

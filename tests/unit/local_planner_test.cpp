@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/husky_primitives.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -16,14 +18,7 @@ using namespace talus::nav;
 constexpr std::size_t kSide = 200;
 constexpr double kRes = 0.1;
 
-MotionPrimitiveConfig husky() {
-  MotionPrimitiveConfig c;
-  c.max_speed_mps = 1.0;
-  c.max_accel_mps2 = 1.0;
-  c.max_yaw_rate_radps = std::numbers::pi / 2;
-  c.reverse_speed_mps = 0.3;
-  return c;
-}
+MotionPrimitiveConfig husky() { return talus::testing::husky_primitives(); }
 
 // A short-range costmap at `pose`, every cell and heading `cost`.
 Costmap costmap(std::uint8_t cost, const CostmapPose& pose = {}) {
@@ -158,11 +153,11 @@ TEST(LocalPlanner, PrimitivesStartAtTheCostmapsPose) {
 TEST(LocalPlanner, NoWayToTheGoalIsNoRoute) {
   Planner p;
   ToGo to_go(8, 0);
-  // Wall the goal in and plan again.
-  for (auto iy = to_go.grid.lattice(-2.0); iy < to_go.grid.lattice(2.0); ++iy) {
-    for (auto ix = to_go.grid.lattice(6.0); ix < to_go.grid.lattice(10.0); ++ix) {
-      const bool pocket = ix >= to_go.grid.lattice(7.0) && ix < to_go.grid.lattice(9.0) && iy >= to_go.grid.lattice(-1.0) &&
-                          iy < to_go.grid.lattice(1.0);
+  // Wall the robot in, beyond the planner's free radius, and plan again.
+  for (auto iy = to_go.grid.lattice(-3.0); iy < to_go.grid.lattice(3.0); ++iy) {
+    for (auto ix = to_go.grid.lattice(-3.0); ix < to_go.grid.lattice(3.0); ++ix) {
+      const bool pocket = ix >= to_go.grid.lattice(-2.0) && ix < to_go.grid.lattice(2.0) && iy >= to_go.grid.lattice(-2.0) &&
+                          iy < to_go.grid.lattice(2.0);
       if (!pocket) to_go.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonStep});
     }
   }

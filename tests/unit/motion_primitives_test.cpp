@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/husky_primitives.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -16,14 +18,7 @@ using talus::nav::kHeadings;
 using talus::nav::MotionPrimitiveConfig;
 using talus::nav::MotionPrimitiveLibrary;
 
-MotionPrimitiveConfig husky() {
-  MotionPrimitiveConfig c;
-  c.max_speed_mps = 1.0;
-  c.max_accel_mps2 = 1.0;
-  c.max_yaw_rate_radps = std::numbers::pi / 2;
-  c.reverse_speed_mps = 0.3;
-  return c;
-}
+MotionPrimitiveConfig husky() { return talus::testing::husky_primitives(); }
 
 std::size_t count_if_first(const MotionPrimitiveLibrary& lib, auto predicate) {
   std::size_t n = 0;

@@ -14,8 +14,8 @@ using talus::testing::fresh_dir;
 using talus::testing::read_text;
 using talus::testing::record_sim;
 using talus::testing::summary_number;
+using talus::testing::test_world;
 
-std::string test_world(const std::string& name) { return std::string(TALUS_SOURCE_DIR) + "/tests/worlds/" + name + ".yaml"; }
 
 struct Expectation {
   const char* world;

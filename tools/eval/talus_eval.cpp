@@ -154,7 +154,8 @@ int traversability_command(int argc, char** argv) {
   request.header.mode = "virtual";
   request.header.build = talus::platform::kBuildId;
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
-  talus::platform::sim::add_sim_documents(request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", ""});
+  talus::platform::sim::add_sim_documents(
+      request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", "", "scripted"});
   const auto out = cl.value("--out");
   std::string scratch;
   if (!out) {

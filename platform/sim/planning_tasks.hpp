@@ -1,0 +1,78 @@
+#pragma once
+// The planners' tasks, thin wrappers over nav/ (DESIGN.md §3):
+//   mid_range_planner — after mid_range, at its rate: the cost to go toward the route's
+//     current waypoint over the mid-range grid (nav/cost_to_go.hpp);
+//   local_planner — after short_range, at the scans' rate: advances the route, then picks
+//     a primitive on the latest fused costmap (nav/local_planner.hpp), from the first
+//     motion it chose last (what the robot is doing, as far as the plan goes);
+// both in the sensing group, reading the layers and each other straight down its chain;
+// and the planned drive task, `drive` in the control group, which tracks the plan
+// (nav/primitive_tracker.hpp).
+#include <cstdint>
+
+#include "nav/cost_to_go.hpp"
+#include "nav/local_planner.hpp"
+#include "nav/motion_primitives.hpp"
+#include "nav/primitive_tracker.hpp"
+#include "nav/waypoint_route.hpp"
+#include "platform/sim/mid_range_task.hpp"
+#include "platform/sim/navigation_tasks.hpp"
+#include "platform/sim/short_range_task.hpp"
+#include "rt/recorded_channel.hpp"
+
+namespace talus::platform::sim {
+
+struct PlanState {
+  nav::LocalPlan plan;
+  std::uint32_t waypoint = 0;  // the one driven to; == waypoints once all are reached
+  std::uint32_t waypoints = 0;
+  std::uint64_t plans = 0, nothing_safe = 0, no_route = 0;  // so far, and how many said so
+};
+
+class MidRangePlannerTask final : public rt::Task {
+ public:
+  MidRangePlannerTask(const nav::CostToGoConfig& config, const MidRangeTask& mid_range, const nav::WaypointRoute& route);
+  void step(const rt::TaskContext& context) override;
+  const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
+
+ private:
+  const MidRangeTask& mid_range_;
+  const nav::WaypointRoute& route_;
+  nav::CostToGo cost_to_go_;
+};
+
+class LocalPlannerTask final : public rt::Task {
+ public:
+  LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library, const nav::LocalPlannerConfig& config,
+                   const ShortRangeTask& short_range, const MidRangePlannerTask& mid_range_planner,
+                   nav::WaypointRoute& route);
+  void step(const rt::TaskContext& context) override;
+  rt::RecordedChannel<PlanState>& output() noexcept { return output_; }
+  const PlanState& state() const noexcept { return state_; }
+
+ private:
+  nav::LocalPlanner planner_;
+  const ShortRangeTask& short_range_;
+  const MidRangePlannerTask& mid_range_planner_;
+  nav::WaypointRoute& route_;
+  std::uint64_t next_sequence_ = 0;  // the first fused costmap not yet planned on
+  PlanState state_{};
+  rt::RecordedChannel<PlanState> output_;
+};
+
+// Tracks the local plan on the pose estimate; stops when there is none to follow, and for
+// good once the route is driven.
+class TrackingTask final : public DriveCommandTask {
+ public:
+  TrackingTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library,
+               const nav::PrimitiveTrackerConfig& config, const rt::RecordedChannel<PlanState>& plan,
+               const rt::RecordedChannel<PoseEstimate>& pose, rt::LiveSink* sink);
+  void step(const rt::TaskContext& context) override;
+
+ private:
+  nav::PrimitiveTracker tracker_;
+  const rt::RecordedChannel<PlanState>& plan_;
+  const rt::RecordedChannel<PoseEstimate>& pose_;
+};
+
+}  // namespace talus::platform::sim
