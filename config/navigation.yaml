@@ -53,13 +53,18 @@ local_planner:               # motion primitives scored on the short range (nav/
   reach_fraction: 0.8        # no primitive reaches beyond this share of the short range
   reverse_speed_fraction: 0.3   # of the top speed (wheels and tracks; 0: never back up)
   lateral_speed_fraction: 0.5   # of the top speed (legged)
-  unknown_cost: 100          # the risk posture: what an unseen cell costs (254: never enter one)
-  unknown_near_lethal_m: 0.5 # ... but lethal this close to a lethal cell (the near side of a wall)
+  unknown_cost: 100          # the risk posture: what an unseen cell costs (254: never enter one) ...
+  unknown_free_radius_m: 2.0 # ... this close to the robot, where the lidar cannot see the ground,
+                             # and where the mid range saw ground (anywhere, until the robot is this
+                             # far from its start); farther, unseen is lethal: a drop, a hole
+  unknown_near_lethal_m: 0.5 # ... and lethal this close to a lethal cell (the near side of a wall)
+  rim_margin_m: 0.3          # no closer than this to unseen ground the lidar should have seen:
+                             # a footprint just over a drop still has ground under every part
   cost_weight: 0.3           # the score's terms, in m/s of progress: the worst traversable cost
   clearance_m: 0.5           #   closer than this to a lethal cell ...
   clearance_weight: 0.5      #   ... costs up to this
-  smoothness_weight: 0.05    #   per rad/s of yaw rate away from the current command
-  reverse_weight: 0.3        #   backing up
+  smoothness_weight: 0.1     #   per rad/s of yaw rate away from the current command
+  reverse_weight: 0.4        #   backing up
   safe_weight: 0.2           #   all continuations safe, against none
   waypoint_tolerance_m: 0.75 # a waypoint is reached this close
 

@@ -36,23 +36,23 @@ tasks:
     offset: 2
     budget_us: 14000
     order: 2
-  - name: local_planner    # the primitives scored on the new costmap; the plan to track
-    group: sensing
-    divisor: 5
-    offset: 2
-    budget_us: 1000        # 0.45 ms (bench_planning)
-    order: 3
   - name: mid_range_scans  # each labelled scan and its pose into the mid-range window
     group: sensing
     divisor: 5
     offset: 2
     budget_us: 1000
-    order: 4
+    order: 3
   - name: long_range       # each scan into the occupancy volume; the wall grid
     group: sensing
     divisor: 5
     offset: 3
     budget_us: 8000        # tunnels: near walls make many rays; a 1 m climb re-projects every column
+    order: 4
+  - name: local_planner    # the primitives scored on the newest costmap; the plan to track. In
+    group: sensing         # long_range's instance: short_range's has no room left
+    divisor: 5
+    offset: 3
+    budget_us: 2000        # 1.0-1.2 ms (bench_planning, and in the mine)
     order: 5
   - name: mid_range        # the window settled coarsely into the 50 m grid, at 2 Hz
     group: sensing

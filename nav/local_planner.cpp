@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace talus::nav {
 
@@ -23,6 +24,9 @@ struct ScoringView {
   const std::uint8_t* clearance;
   std::uint32_t unknown_cost;
   std::uint32_t unknown_near_lethal;  // half cells: closer, an unknown entry is lethal
+  const std::uint8_t* remembered;     // per entry: unseen now, but the mid range saw ground there
+  const std::uint8_t* rim;            // per cell: distance to unseen ground it should have seen
+  std::uint32_t rim_margin;           // half cells: closer, an entry is lethal
 };
 
 // Adds a sweep's entries to `totals`; false at the first lethal one.
@@ -31,10 +35,11 @@ bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTo
   for (const std::uint32_t entry : sweep) {
     const CellCost cell = view.cells[entry];
     const std::uint32_t c = cell.cost, near = view.clearance[entry / kHeadings];
-    const bool overhang = (cell.reasons & kReasonNegative) != 0;  // ground round it, not under it
-    const std::uint32_t judged = c != kCostUnknown                              ? c
-                                 : overhang || near < view.unknown_near_lethal ? kCostLethal
-                                                                               : view.unknown_cost;
+    const bool enterable = view.remembered[entry] != 0 && near >= view.unknown_near_lethal;
+    const std::uint32_t judged = view.rim[entry / kHeadings] < view.rim_margin ? kCostLethal
+                                 : c != kCostUnknown                          ? c
+                                 : enterable                                  ? view.unknown_cost
+                                                                              : kCostLethal;
     if (judged == kCostLethal) return false;
     cost += judged;
     clearance = std::min(clearance, near);
@@ -43,6 +48,33 @@ bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTo
   totals.entries += static_cast<std::uint32_t>(sweep.size());
   totals.clearance = clearance;
   return true;
+}
+
+// Turns a field of 0 (the seeds) and 255 into the chamfer distance to the nearest seed in
+// half cells, capped at 255: two passes, each row in two steps — from the row before
+// (independent cells, which vectorise), then along the row.
+void chamfer(std::vector<std::uint8_t>& field, std::size_t side) noexcept {
+  const auto plus = [](std::uint8_t d, unsigned step) {
+    return static_cast<std::uint8_t>(std::min<unsigned>(255, d + step));
+  };
+  const auto from_row = [&](std::uint8_t* row, const std::uint8_t* other) {
+    for (std::size_t x = 0; x < side; ++x) {
+      std::uint8_t d = std::min(row[x], plus(other[x], kStraight));
+      if (x > 0) d = std::min(d, plus(other[x - 1], kDiagonal));
+      if (x + 1 < side) d = std::min(d, plus(other[x + 1], kDiagonal));
+      row[x] = d;
+    }
+  };
+  for (std::size_t y = 0; y < side; ++y) {
+    std::uint8_t* row = &field[y * side];
+    if (y > 0) from_row(row, row - side);
+    for (std::size_t x = 1; x < side; ++x) row[x] = std::min(row[x], plus(row[x - 1], kStraight));
+  }
+  for (std::size_t y = side; y-- > 0;) {
+    std::uint8_t* row = &field[y * side];
+    if (y + 1 < side) from_row(row, row + side);
+    for (std::size_t x = side - 1; x-- > 0;) row[x] = std::min(row[x], plus(row[x + 1], kStraight));
+  }
 }
 
 }  // namespace
@@ -60,43 +92,79 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
     : library_(library), config_(config) {
   const std::size_t side = library.config().cells_per_side;
   clearance_.assign(side * side, 0);
+  rim_.assign(side * side, 0);
+  reach_.assign(side * side, 0);
+  // The farthest a sweep's entry can lie: the longest primitive and a cell.
+  double reach_m = 0;
+  for (std::size_t f = 0; f < library.first_motions(); ++f) {
+    for (std::size_t k = 0; k < library.continuations(); ++k) reach_m = std::max(reach_m, library.reach_m(f, k));
+  }
+  reach_m += library.config().resolution_m * std::numbers::sqrt2;
+  remembered_.assign(side * side * kHeadings, 0);
+  const double res = library.config().resolution_m, half = 0.5 * res * static_cast<double>(side);
+  for (std::size_t y = 0; y < side; ++y) {
+    for (std::size_t x = 0; x < side; ++x) {
+      const double cx = (static_cast<double>(x) + 0.5) * res - half, cy = (static_cast<double>(y) + 0.5) * res - half;
+      const double r = std::hypot(cx, cy);
+      reach_[y * side + x] = r <= config.unknown_free_radius_m ? 2 : r <= reach_m ? 1 : 0;
+    }
+  }
 }
 
-void LocalPlanner::prepare(const Costmap& costmap) noexcept {
+void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept {
   const std::size_t side = library_.config().cells_per_side;
+  const double res = library_.config().resolution_m, half = 0.5 * res * static_cast<double>(side);
+  const double c = std::cos(costmap.pose.yaw_rad), s = std::sin(costmap.pose.yaw_rad);
+  // A heading of the robot frame is this many 45° steps round in the odometry frame.
+  const auto turn = static_cast<std::size_t>(
+      (std::lround(costmap.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) +
+       static_cast<long>(kHeadings)) %
+      static_cast<long>(kHeadings));
   for (std::size_t cell = 0; cell < side * side; ++cell) {
     const CellCost* headings = &costmap.cells[cell * kHeadings];
-    bool lethal = false;
-    for (std::size_t h = 0; h < kHeadings; ++h) lethal |= headings[h].cost == kCostLethal;
-    clearance_[cell] = lethal ? 0 : 255;
-  }
-  // The two chamfer passes, each row in two steps: from the row before (independent
-  // cells, which vectorise), then along the row.
-  const auto plus = [](std::uint8_t d, unsigned step) {
-    return static_cast<std::uint8_t>(std::min<unsigned>(255, d + step));
-  };
-  const auto from_row = [&](std::uint8_t* row, const std::uint8_t* other) {
-    for (std::size_t x = 0; x < side; ++x) {
-      std::uint8_t d = std::min(row[x], plus(other[x], kStraight));
-      if (x > 0) d = std::min(d, plus(other[x - 1], kDiagonal));
-      if (x + 1 < side) d = std::min(d, plus(other[x + 1], kDiagonal));
-      row[x] = d;
+    bool lethal = false, unseen = true, partly_unseen = false;
+    for (std::size_t h = 0; h < kHeadings; ++h) {
+      lethal |= headings[h].cost == kCostLethal;
+      unseen &= headings[h].cost == kCostUnknown;
+      partly_unseen |= headings[h].cost == kCostUnknown;
     }
-  };
-  for (std::size_t y = 0; y < side; ++y) {
-    std::uint8_t* row = &clearance_[y * side];
-    if (y > 0) from_row(row, row - side);
-    for (std::size_t x = 1; x < side; ++x) row[x] = std::min(row[x], plus(row[x - 1], kStraight));
+    clearance_[cell] = lethal ? 0 : 255;
+    std::uint8_t* remembered = &remembered_[cell * kHeadings];
+    std::fill_n(remembered, kHeadings, std::uint8_t{0});
+    bool any_remembered = false;
+    if (partly_unseen && reach_[cell] != 0) {
+      // Where the mid range, which keeps what the robot saw coming, has ground for the
+      // footprint at that heading (its headings are the odometry frame's).
+      const double x = (static_cast<double>(cell % side) + 0.5) * res - half;
+      const double y = (static_cast<double>(cell / side) + 0.5) * res - half;
+      const double ox = costmap.pose.x_m + c * x - s * y, oy = costmap.pose.y_m + s * x + c * y;
+      const auto& seen = mid_range.get({mid_range.lattice(ox), mid_range.lattice(oy)});
+      for (std::size_t h = 0; h < kHeadings; ++h) {
+        if (headings[h].cost != kCostUnknown) continue;
+        const std::uint8_t then = seen[(h + turn) % kHeadings].cost;
+        remembered[h] = then <= kCostMaxTraversable || (starting_ && reach_[cell] == 2 && then == kCostUnknown) ? 1 : 0;
+        any_remembered = any_remembered || remembered[h] != 0;
+      }
+    }
+    rim_[cell] = unseen && !any_remembered ? 0 : 255;
   }
-  for (std::size_t y = side; y-- > 0;) {
-    std::uint8_t* row = &clearance_[y * side];
-    if (y + 1 < side) from_row(row, row + side);
-    for (std::size_t x = side - 1; x-- > 0;) row[x] = std::min(row[x], plus(row[x + 1], kStraight));
-  }
+  chamfer(clearance_, side);
+  chamfer(rim_, side);
 }
 
-LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) noexcept {
-  prepare(costmap);
+LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
+                               const Twist2D& current) noexcept {
+  if (!has_start_) {
+    start_ = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
+    has_start_ = true;
+  }
+  starting_ = starting_ && std::hypot(costmap.pose.x_m - start_.x_m, costmap.pose.y_m - start_.y_m) <=
+                               config_.unknown_free_radius_m;
+  prepare(costmap, mid_range);
+  return score(costmap, to_go, current);
+}
+
+LocalPlan LocalPlanner::score(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) const noexcept {
   LocalPlan plan;
   plan.origin = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
   plan.stamp_ns = costmap.pose.stamp_ns;
@@ -111,7 +179,9 @@ LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo& to_go, co
   const std::size_t continuations = library_.continuations();
   const ScoringView view{costmap.cells.data(), clearance_.data(),
                          config_.unknown_cost >= kCostLethal ? std::uint32_t{kCostLethal} : config_.unknown_cost,
-                         static_cast<std::uint32_t>(std::lround(config_.unknown_near_lethal_m / limits.resolution_m * kStraight))};
+                         static_cast<std::uint32_t>(std::lround(config_.unknown_near_lethal_m / limits.resolution_m * kStraight)),
+                         remembered_.data(), rim_.data(),
+                         static_cast<std::uint32_t>(std::lround(config_.rim_margin_m / limits.resolution_m * kStraight))};
   double best_value = -std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < library_.first_motions(); ++f) {
     const Twist2D& first = library_.first(f).twist;

@@ -4,12 +4,22 @@
 // safe continuations and the best of them — not a single best path, which a costmap
 // blinder than it looks would make brittle.
 //
-// A primitive is safe when no entry of its sweep is lethal (unknown entries are what the
-// robot's risk posture says: unknown_cost, lethal at 254 — but lethal within
-// unknown_near_lethal_m of a lethal cell, where the unseen is most likely more of the
-// obstacle (a sparse lidar does not see the near side of a wall beside it), and lethal
-// where the settling found ground around the footprint but not under part of it, the
-// negative reason: a rim, a drop, a hole). Among the
+// A primitive is safe when no entry of its sweep is lethal. An entry the short range has
+// not seen is what the robot's risk posture says, unknown_cost (254: never enter one),
+// where the mid-range layer (the scans of the last seconds registered, and what it saw
+// before) saw traversable ground: the short range's ring is a second long, too short to
+// remember the ground the robot is about to drive over at walking speed, and a single
+// scan leaves gaps between its rings. Unseen by both, an entry is lethal — no return
+// where the lidar looked means a drop, a hole or a shadow — except, until the robot is
+// unknown_free_radius_m from where it started, within that radius: the lidar cannot see
+// the ground there and nothing has seen the robot's surroundings yet.
+// So are unseen entries within unknown_near_lethal_m of a lethal cell (a sparse lidar
+// does not see the near side of a wall beside it). The settling's negative reason on an
+// unknown cell (ground around the footprint, none under part of it) is not trusted on
+// its own: a single scan's gaps between rings look the same as a rim; the mid range tells.
+// And so is every entry within rim_margin_m of a cell unseen at every heading and not
+// remembered so: a footprint barely overhanging a drop still finds ground under each of
+// its parts, so the costmap calls the last cells before the edge traversable. Among the
 // safe ones, a score in metres per second:
 //   progress   — how fast it brings the robot down the mid-range cost to go (cost_to_go.hpp)
 //   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
@@ -37,12 +47,14 @@ namespace talus::nav {
 
 struct LocalPlannerConfig {
   std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
+  double unknown_free_radius_m = 2.0;
   double unknown_near_lethal_m = 0.5;
+  double rim_margin_m = 0.3;
   double cost_weight = 0.3;
   double clearance_m = 0.3;
   double clearance_weight = 0.3;
-  double smoothness_weight = 0.05;  // per rad/s
-  double reverse_weight = 0.3;
+  double smoothness_weight = 0.1;  // per rad/s
+  double reverse_weight = 0.4;
   double safe_weight = 0.2;
 };
 
@@ -66,20 +78,31 @@ class LocalPlanner {
  public:
   LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config);
 
-  // `costmap`: the fused short-range costmap (the library's grid); `to_go`: the cost to
-  // go, in the odometry frame the costmap's pose is given in; `current`: the command now.
-  LocalPlan select(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) noexcept;
+  // `costmap`: the fused short-range costmap (the library's grid); `mid_range`: the
+  // mid-range grid and `to_go` the cost to go over it, both in the odometry frame the
+  // costmap's pose is given in; `current`: the command now.
+  LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
+                   const Twist2D& current) noexcept;
 
   // Per cell of the last costmap, the distance to the nearest lethal one in half cells (to 255).
   const std::vector<std::uint8_t>& clearance() const noexcept { return clearance_; }
   const MotionPrimitiveLibrary& library() const noexcept { return library_; }
 
+  // select()'s two halves, apart for the benchmark: what it derives from the costmaps
+  // once (the distance transforms, the mid range's memory), then the primitives scored.
+  void prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept;
+  LocalPlan score(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) const noexcept;
+
  private:
-  void prepare(const Costmap& costmap) noexcept;
 
   const MotionPrimitiveLibrary& library_;
   LocalPlannerConfig config_;
   std::vector<std::uint8_t> clearance_;
+  std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
+  std::vector<std::uint8_t> reach_;  // per cell: 2 within unknown_free_radius_m, 1 within a sweep's reach
+  std::vector<std::uint8_t> remembered_;  // per entry: unseen now, seen traversable by the mid range
+  Pose2D start_;  // the first costmap's pose
+  bool has_start_ = false, starting_ = true;
 };
 
 }  // namespace talus::nav

@@ -80,6 +80,12 @@ MotionPrimitiveLibrary::MotionPrimitiveLibrary(const MotionPrimitiveConfig& conf
       const Motion& next = continuations_[index(f, k)];
       continuation_sweeps_.push_back(sweep(first_ends_[f], next, scratch));
       ends_.push_back(advance(first_ends_[f], next.twist, next.duration_s));
+      double farthest = 0;
+      for (double t = 0; t <= duration_s(f, k) + 1e-9; t += 0.05) {
+        const Pose2D p = pose_at(f, k, t);
+        farthest = std::max(farthest, std::hypot(p.x_m, p.y_m));
+      }
+      reach_m_.push_back(farthest);
     }
   }
 }

@@ -73,6 +73,8 @@ class MotionPrimitiveLibrary {
   // Where the first motion ends, and the whole primitive, from the origin along heading 0.
   const Pose2D& end_of_first(std::size_t f) const noexcept { return first_ends_[f]; }
   const Pose2D& end(std::size_t f, std::size_t k) const noexcept { return ends_[index(f, k)]; }
+  // How far from the start the primitive's path ever gets.
+  double reach_m(std::size_t f, std::size_t k) const noexcept { return reach_m_[index(f, k)]; }
   double duration_s(std::size_t f, std::size_t k) const noexcept {
     return firsts_[f].duration_s + continuations_[index(f, k)].duration_s;
   }
@@ -99,6 +101,7 @@ class MotionPrimitiveLibrary {
   std::vector<Motion> firsts_, continuations_;
   std::vector<Sweep> first_sweeps_, continuation_sweeps_;
   std::vector<Pose2D> first_ends_, ends_;
+  std::vector<double> reach_m_;
   std::vector<std::uint32_t> entries_;
 };
 

@@ -78,7 +78,7 @@ void BM_LocalSelection(benchmark::State& state) {
   to_go.plan(mid_range().grid(), 40.0, 3.0, 0.9, 0.0);
   LocalPlan plan;
   for (auto _ : state) {
-    plan = planner.select(short_range().fused(), to_go, {0.5, 0.0, 0.0});
+    plan = planner.select(short_range().fused(), mid_range().grid(), to_go, {0.5, 0.0, 0.0});
     benchmark::DoNotOptimize(plan);
   }
   state.counters["primitives"] = static_cast<double>(library.primitives());
@@ -86,6 +86,33 @@ void BM_LocalSelection(benchmark::State& state) {
   state.counters["safe_first"] = plan.safe_first_motions;
 }
 BENCHMARK(BM_LocalSelection)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// select()'s halves: what it derives from the costmaps once, and the scoring alone.
+void BM_LocalPreparation(benchmark::State& state) {
+  const MotionPrimitiveLibrary library(husky(false));
+  LocalPlanner planner(library, LocalPlannerConfig{});
+  for (auto _ : state) {
+    planner.prepare(short_range().fused(), mid_range().grid());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_LocalPreparation)->Unit(benchmark::kMicrosecond);
+
+void BM_LocalScoring(benchmark::State& state) {
+  const MotionPrimitiveLibrary library(husky(state.range(0) != 0));
+  LocalPlanner planner(library, LocalPlannerConfig{});
+  CostToGo to_go(CostToGoConfig{}, kMidCells, kMidResolutionM);
+  to_go.plan(mid_range().grid(), 40.0, 3.0, 0.9, 0.0);
+  planner.prepare(short_range().fused(), mid_range().grid());
+  LocalPlan plan;
+  for (auto _ : state) {
+    plan = planner.score(short_range().fused(), to_go, {0.5, 0.0, 0.0});
+    benchmark::DoNotOptimize(plan);
+  }
+  state.counters["primitives"] = static_cast<double>(library.primitives());
+  state.counters["safe_first"] = plan.safe_first_motions;
+}
+BENCHMARK(BM_LocalScoring)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // A 50 m replan: the goal 50 m from the robot, every cell on the way settled.
 void BM_MidRangeReplan(benchmark::State& state) {

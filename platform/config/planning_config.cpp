@@ -21,7 +21,7 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   const YAML::Node l = r.map(r.root(), "local_planner", "");
   r.allow_only(l, "local_planner",
                {"speeds", "curvatures", "continuations", "turn_rates", "lateral_speeds", "first_s", "min_horizon_s",
-                "max_horizon_s", "reach_fraction", "reverse_speed_fraction", "lateral_speed_fraction", "unknown_cost", "unknown_near_lethal_m",
+                "max_horizon_s", "reach_fraction", "reverse_speed_fraction", "lateral_speed_fraction", "unknown_cost", "unknown_free_radius_m", "unknown_near_lethal_m", "rim_margin_m",
                 "cost_weight", "clearance_m", "clearance_weight", "smoothness_weight", "reverse_weight", "safe_weight",
                 "waypoint_tolerance_m"});
   const std::string s = "local_planner";
@@ -44,7 +44,9 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
 
   nav::LocalPlannerConfig& lp = c.local;
   lp.unknown_cost = static_cast<std::uint8_t>(r.required_in_range<std::uint32_t>(l, "unknown_cost", s, 0, nav::kCostLethal));
+  lp.unknown_free_radius_m = r.required_in_range<double>(l, "unknown_free_radius_m", s, 0.0, radius_m);
   lp.unknown_near_lethal_m = r.required_in_range<double>(l, "unknown_near_lethal_m", s, 0.0, 5.0);
+  lp.rim_margin_m = r.required_in_range<double>(l, "rim_margin_m", s, 0.0, 5.0);
   lp.cost_weight = r.required_in_range<double>(l, "cost_weight", s, 0.0, 100.0);
   lp.clearance_m = r.required_in_range<double>(l, "clearance_m", s, 0.0, 5.0);
   lp.clearance_weight = r.required_in_range<double>(l, "clearance_weight", s, 0.0, 100.0);

@@ -36,7 +36,8 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
     if (route_.done()) {
       state_.plan = {};
     } else {
-      state_.plan = planner_.select(costmap, mid_range_planner_.cost_to_go(), state_.plan.twist);
+      state_.plan = planner_.select(costmap, mid_range_planner_.mid_range().layer().grid(),
+                                    mid_range_planner_.cost_to_go(), state_.plan.twist);
       ++state_.plans;
       if (state_.plan.status == nav::LocalPlanStatus::kNothingSafe) ++state_.nothing_safe;
       if (state_.plan.status == nav::LocalPlanStatus::kNoRoute) ++state_.no_route;

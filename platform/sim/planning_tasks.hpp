@@ -34,6 +34,7 @@ class MidRangePlannerTask final : public rt::Task {
   MidRangePlannerTask(const nav::CostToGoConfig& config, const MidRangeTask& mid_range, const nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
+  const MidRangeTask& mid_range() const noexcept { return mid_range_; }
 
  private:
   const MidRangeTask& mid_range_;

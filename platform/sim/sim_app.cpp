@@ -59,8 +59,8 @@ std::string json_string(const char* text) {
 
 const std::vector<std::string>& SimApp::task_names() {
   static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest",      "short_range",
-                                                 "local_planner",   "mid_range_scans",   "mid_range",
-                                                 "long_range",      "mid_range_planner", "drive",
+                                                 "mid_range_scans", "long_range",        "local_planner",
+                                                 "mid_range",       "mid_range_planner", "drive",
                                                  "can_control",     rt::HealthTask::kName};
   return names;
 }
@@ -86,7 +86,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   require_chain(schedule_, table.file, "short_range", "mid_range_scans");
   require_one_thread(schedule_, table.file, "mid_range_scans", "mid_range");
   require_chain(schedule_, table.file, "lidar_ingest", "long_range");
-  require_chain(schedule_, table.file, "short_range", "local_planner");
+  require_one_thread(schedule_, table.file, "short_range", "local_planner");
   require_one_thread(schedule_, table.file, "mid_range", "mid_range_planner");
   require_one_thread(schedule_, table.file, "mid_range_planner", "local_planner");
   if (schedule_.tasks[*schedule_.find_task("drive")].group != schedule_.tasks[*schedule_.find_task("can_control")].group) {

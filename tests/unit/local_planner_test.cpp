@@ -38,7 +38,7 @@ void fill(Costmap& c, double x0, double y0, double x1, double y1, std::uint8_t c
     for (std::size_t cx = 0; cx < kSide; ++cx) {
       const double x = (static_cast<double>(cx) + 0.5) * kRes - 10, y = (static_cast<double>(cy) + 0.5) * kRes - 10;
       if (x < x0 || x >= x1 || y < y0 || y >= y1) continue;
-      for (std::size_t h = 0; h < kHeadings; ++h) c.cells[(cy * kSide + cx) * kHeadings + h] = {cost, kReasonStep};
+      for (std::size_t h = 0; h < kHeadings; ++h) c.cells[(cy * kSide + cx) * kHeadings + h] = {cost, cost == kCostUnknown ? std::uint8_t{kReasonUnknown} : std::uint8_t{kReasonStep}};
     }
   }
 }
@@ -69,7 +69,7 @@ struct Planner {
 TEST(LocalPlanner, OpenGroundGoesStraightAtFullSpeed) {
   Planner p;
   const ToGo to_go(8.125, 0.125);  // a cell centre of the cost to go, level with the robot
-  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.planner, {1.0, 0, 0});
+  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, 0});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 1.0);
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
@@ -86,7 +86,7 @@ TEST(LocalPlanner, FromRestNoFasterThanTheAccelerationAllows) {
   m.max_accel_mps2 = 0.5;
   Planner p(m);
   const ToGo to_go(8.125, 0.125);
-  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.planner, {});
+  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 0.5);
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
@@ -97,7 +97,7 @@ TEST(LocalPlanner, SteersThroughTheGapBesideAWall) {
   Costmap c = costmap(0);
   fill(c, 2.0, -10, 2.5, 0.8, kCostLethal);  // a wall ahead; the way past it is on the left
   const ToGo to_go(8, 0, 2.0, -25, 2.5, 0.75);  // and the mid range sees it too
-  const LocalPlan plan = p.planner.select(c, to_go.planner, {1.0, 0, 0});
+  const LocalPlan plan = p.planner.select(c, to_go.grid, to_go.planner, {1.0, 0, 0});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_GT(plan.twist.yaw_rate_radps, 0.0);
   // The whole primitive keeps its centre off the wall's cells.
@@ -110,7 +110,7 @@ TEST(LocalPlanner, SteersThroughTheGapBesideAWall) {
 TEST(LocalPlanner, NothingSafeIsAStopWithItsReason) {
   Planner p;
   const ToGo to_go(8, 0);
-  const LocalPlan plan = p.planner.select(costmap(kCostLethal), to_go.planner, {0.5, 0, 0});
+  const LocalPlan plan = p.planner.select(costmap(kCostLethal), to_go.grid, to_go.planner, {0.5, 0, 0});
   EXPECT_EQ(plan.status, LocalPlanStatus::kNothingSafe);
   EXPECT_STREQ(to_string(plan.status), "nothing safe");
   EXPECT_EQ(plan.twist, Twist2D{});
@@ -120,17 +120,76 @@ TEST(LocalPlanner, NothingSafeIsAStopWithItsReason) {
 TEST(LocalPlanner, UnknownGroundIsWhatTheRiskPostureSays) {
   const ToGo to_go(8, 0);
   Planner bold;
-  EXPECT_EQ(bold.planner.select(costmap(kCostUnknown), to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kMoving);
+  EXPECT_EQ(bold.planner.select(costmap(kCostUnknown), to_go.grid, to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kMoving);
   LocalPlannerConfig cautious;
   cautious.unknown_cost = kCostLethal;
   Planner careful(husky(), cautious);
-  EXPECT_EQ(careful.planner.select(costmap(kCostUnknown), to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kNothingSafe);
+  EXPECT_EQ(careful.planner.select(costmap(kCostUnknown), to_go.grid, to_go.planner, {0.5, 0, 0}).status, LocalPlanStatus::kNothingSafe);
+}
+
+TEST(LocalPlanner, UnseenGroundWhereTheLidarShouldSeeIsADrop) {
+  Planner p;
+  const ToGo to_go(8.125, 0.125);
+  // No return beyond x = 3 m: the ground ends there.
+  Costmap cliff = costmap(0, kOnACentre);
+  fill(cliff, 3.0, -10, 10, 10, kCostUnknown);
+  const LocalPlan plan = p.planner.select(cliff, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  for (double t = 0; t <= p.library.duration_s(plan.first, plan.continuation); t += 0.02) {
+    EXPECT_LT(p.library.pose_at(plan.first, plan.continuation, t).x_m, 3.05) << "t " << t;
+  }
+  // Unseen within 2 m, where the lidar cannot see the ground: crossed at full speed.
+  Costmap blind = costmap(0, kOnACentre);
+  fill(blind, 0.5, -1.0, 1.5, 1.0, kCostUnknown);
+  const LocalPlan through = p.planner.select(blind, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(through.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(through.twist.speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(through.twist.yaw_rate_radps, 0.0);
+}
+
+TEST(LocalPlanner, UnderWayUnseenGroundNeedsTheMidRangesMemory) {
+  Planner p;
+  const ToGo to_go(8.125, 0.125);
+  // Under way: the first plan was made 3 m back, farther than the lidar's blind radius.
+  p.planner.select(costmap(0, {-3.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {1.0, 0, 0});
+  Costmap blind = costmap(0, kOnACentre);
+  fill(blind, -2.0, -2.0, 2.0, 2.0, kCostUnknown);  // nothing of the last second's scans there
+  // The mid range saw that ground coming: driven over at full speed.
+  const LocalPlan seen = p.planner.select(blind, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(seen.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(seen.twist.speed_mps, 1.0);
+  // It saw none of it either: not even the robot's own place is safe.
+  ToGo forgotten(8.125, 0.125);
+  for (auto iy = forgotten.grid.lattice(-2.0); iy < forgotten.grid.lattice(2.0); ++iy) {
+    for (auto ix = forgotten.grid.lattice(-2.0); ix < forgotten.grid.lattice(2.0); ++ix) forgotten.grid.at({ix, iy}).fill(CellCost{});
+  }
+  EXPECT_EQ(p.planner.select(blind, forgotten.grid, to_go.planner, {1.0, 0, 0}).status, LocalPlanStatus::kNothingSafe);
+}
+
+TEST(LocalPlanner, KeepsOffTheRimOfGroundItShouldHaveSeen) {
+  Planner p;
+  const ToGo to_go(8.125, 3.125);  // ahead and to the left
+  // Ground to y = 1 m, nothing beyond, seen by neither layer: a drop along the left.
+  Costmap edge = costmap(0, kOnACentre);
+  fill(edge, -10, 1.0, 10, 10, kCostUnknown);
+  ToGo beyond(8.125, 3.125);
+  for (auto iy = beyond.grid.lattice(1.0); iy < beyond.grid.lattice(10.0); ++iy) {
+    for (auto ix = beyond.grid.lattice(-10.0); ix < beyond.grid.lattice(10.0); ++ix) beyond.grid.at({ix, iy}).fill(CellCost{});
+  }
+  p.planner.select(costmap(0, {-3.0, 0.125, 0, 0, 0}), beyond.grid, to_go.planner, {1.0, 0, 0});  // under way
+  const LocalPlan plan = p.planner.select(edge, beyond.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  // The costmap calls every cell up to y = 1 traversable; the plan keeps 0.3 m off it
+  // (the rim margin, less a cell for the chamfer's centre-to-centre distance).
+  for (double t = 0; t <= p.library.duration_s(plan.first, plan.continuation); t += 0.02) {
+    EXPECT_LT(p.library.pose_at(plan.first, plan.continuation, t).y_m, 1.0 - 0.3 + 0.1) << "t " << t;
+  }
 }
 
 TEST(LocalPlanner, GoalBehindTurnsTowardIt) {
   Planner p;
   const ToGo to_go(-8, 0);
-  const LocalPlan plan = p.planner.select(costmap(0), to_go.planner, {});
+  const LocalPlan plan = p.planner.select(costmap(0), to_go.grid, to_go.planner, {});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_NE(plan.twist.yaw_rate_radps, 0.0);
   const Pose2D end = p.library.end(plan.first, plan.continuation);
@@ -142,7 +201,7 @@ TEST(LocalPlanner, PrimitivesStartAtTheCostmapsPose) {
   // The robot at (3, 1) facing +y; the goal 8 m along +y. Straight ahead is +y.
   const CostmapPose pose{3.0, 1.0, std::numbers::pi / 2, 123'000'000, 0.0};
   const ToGo to_go(3, 9);
-  const LocalPlan plan = p.planner.select(costmap(0, pose), to_go.planner, {1.0, 0, 0});
+  const LocalPlan plan = p.planner.select(costmap(0, pose), to_go.grid, to_go.planner, {1.0, 0, 0});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
   EXPECT_EQ(plan.stamp_ns, 123'000'000);
@@ -162,7 +221,7 @@ TEST(LocalPlanner, NoWayToTheGoalIsNoRoute) {
     }
   }
   to_go.planner.plan(to_go.grid, 8, 0, 0, 0);
-  const LocalPlan plan = p.planner.select(costmap(0), to_go.planner, {0.5, 0, 0});
+  const LocalPlan plan = p.planner.select(costmap(0), to_go.grid, to_go.planner, {0.5, 0, 0});
   EXPECT_EQ(plan.status, LocalPlanStatus::kNoRoute);
   EXPECT_EQ(plan.twist, Twist2D{});
 }
@@ -174,7 +233,7 @@ TEST(LocalPlanner, SelectingAllocatesNothing) {
   const ToGo to_go(8, 0);
   const std::uint64_t before = talus::rt::allocation_counter::count();
   talus::rt::allocation_counter::arm();
-  const LocalPlan plan = p.planner.select(c, to_go.planner, {1.0, 0, 0});
+  const LocalPlan plan = p.planner.select(c, to_go.grid, to_go.planner, {1.0, 0, 0});
   talus::rt::allocation_counter::disarm();
   EXPECT_EQ(talus::rt::allocation_counter::count(), before);
   EXPECT_EQ(plan.status, LocalPlanStatus::kMoving);

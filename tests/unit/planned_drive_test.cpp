@@ -1,6 +1,6 @@
 // The planned drive closed loop (talus sim --drive planned): the planners find the gap in
-// a wall they can pass (and should stop before one they cannot), and every run replays
-// bit for bit without allocating after start-up.
+// a wall they can pass and stop before one they cannot, and every run replays bit for
+// bit without allocating after start-up.
 #include <gtest/gtest.h>
 
 #include "../support/sim_run.hpp"
@@ -14,19 +14,17 @@ using talus::testing::summary_number;
 using talus::testing::test_world;
 
 
-// Disabled, and failing: the wall spans the world, the cost to go leads round it through
-// the unknown beyond the window, and the robot drives along the wall off the world's
-// north edge (a drop) and falls — the short range does not see that rim (issue 4's rim
-// misses). Enable when the planned drive stops here.
-TEST(PlannedDrive, DISABLED_StopsBeforeAWallAcrossTheWay) {
+// The wall spans the world. The cost to go leads round it through the unknown beyond the
+// window, so the robot looks for a way along the wall — and must not take the world's
+// edge, a drop the lidar sees no ground beyond, for one (the settled costmap calls the
+// last cells before such a rim traversable: issue 4's rim misses).
+TEST(PlannedDrive, StopsBeforeAWallAcrossTheWayAndOffTheWorldsEdge) {
   const std::string dir = fresh_dir("planned-wall-ahead");
   ASSERT_EQ(record_sim(dir, test_world("wall_ahead"), "husky", 0, std::nullopt, true, "", "planned"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_EQ(summary_number(summary, "goals_reached"), 0.0) << summary;
-  // From x = 3 the bumper (0.495 m ahead of the centre) stays off the face at 14.85.
-  EXPECT_LT(summary_number(summary, "distance_m"), 14.85 - 0.495 - 3.0) << summary;
-  EXPECT_GT(summary_number(summary, "distance_m"), 5.0) << summary;
+  EXPECT_GT(summary_number(summary, "distance_m"), 5.0) << summary;  // it went to look
   EXPECT_NE(summary.find("\"drive\": \"planned\""), std::string::npos);
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
@@ -38,6 +36,7 @@ TEST(PlannedDrive, FindsTheGapInAWallAndReachesTheGoal) {
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
+  EXPECT_LT(summary_number(summary, "sim_time_s"), 40.0) << summary;  // 22 m at up to 1 m/s, round the wall
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
