@@ -58,7 +58,7 @@ local_planner:               # motion primitives scored on the short range (nav/
                              # and where the mid range saw ground (anywhere, until the robot is this
                              # far from its start); farther, unseen is lethal: a drop, a hole
   unknown_near_lethal_m: 0.5 # ... and lethal this close to a lethal cell (the near side of a wall)
-  rim_margin_m: 0.3          # no closer than this to unseen ground the lidar should have seen:
+  rim_margin_m: 0.6          # no closer than this to unseen ground the lidar should have seen:
                              # a footprint just over a drop still has ground under every part
   cost_weight: 0.3           # the score's terms, in m/s of progress: the worst traversable cost
   clearance_m: 0.5           #   closer than this to a lethal cell ...

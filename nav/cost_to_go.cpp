@@ -63,7 +63,7 @@ void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, dou
       const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
       const CellCost c = worst_of(headings);
       std::uint16_t& step = step_[v * side_ + u];
-      if (c.cost == kCostLethal && (c.reasons & ~kReasonRoughness) == 0) step = hardest;  // see the header
+      if (c.cost == kCostLethal && (c.reasons & ~(kReasonRoughness | kReasonSlope)) == 0) step = hardest;  // see the header
       else if (c.cost == kCostLethal) step = 0;
       else if (c.cost == kCostUnknown) step = unknown;
       else step = units(1 + config_.cost_weight * c.cost / kCostMaxTraversable);

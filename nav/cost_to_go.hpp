@@ -6,9 +6,10 @@
 // its gradient from the robot is the plan, for pictures and for whoever wants one.
 //
 // What a cell costs to cross, per metre: a lethal one (at its worst heading) cannot be
-// entered — unless roughness alone made it lethal, which at this layer's coarse cells and
-// registered scans is as often the registration's noise as the ground's, so it costs
-// the most a traversable one does and the short range decides; an unknown one costs unknown_factor, so the search explores the unseen rather
+// entered — unless roughness or slope alone made it lethal, which at this layer's coarse
+// cells and registered scans is as often the registration's noise as the ground's (the
+// mine's rough floor reads so in bands across the tunnel), so it costs the most a
+// traversable one does and the short range decides; an unknown one costs unknown_factor, so the search explores the unseen rather
 // than give up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only

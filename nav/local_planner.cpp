@@ -139,10 +139,11 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       const double y = (static_cast<double>(cell / side) + 0.5) * res - half;
       const double ox = costmap.pose.x_m + c * x - s * y, oy = costmap.pose.y_m + s * x + c * y;
       const auto& seen = mid_range.get({mid_range.lattice(ox), mid_range.lattice(oy)});
+      const bool start_area = std::hypot(ox - start_.x_m, oy - start_.y_m) <= config_.unknown_free_radius_m;
       for (std::size_t h = 0; h < kHeadings; ++h) {
         if (headings[h].cost != kCostUnknown) continue;
         const std::uint8_t then = seen[(h + turn) % kHeadings].cost;
-        remembered[h] = then <= kCostMaxTraversable || (starting_ && reach_[cell] == 2 && then == kCostUnknown) ? 1 : 0;
+        remembered[h] = then <= kCostMaxTraversable || (start_area && then == kCostUnknown) ? 1 : 0;
         any_remembered = any_remembered || remembered[h] != 0;
       }
     }
@@ -158,8 +159,6 @@ LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid&
     start_ = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
     has_start_ = true;
   }
-  starting_ = starting_ && std::hypot(costmap.pose.x_m - start_.x_m, costmap.pose.y_m - start_.y_m) <=
-                               config_.unknown_free_radius_m;
   prepare(costmap, mid_range);
   return score(costmap, to_go, current);
 }

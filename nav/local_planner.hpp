@@ -10,9 +10,9 @@
 // before) saw traversable ground: the short range's ring is a second long, too short to
 // remember the ground the robot is about to drive over at walking speed, and a single
 // scan leaves gaps between its rings. Unseen by both, an entry is lethal — no return
-// where the lidar looked means a drop, a hole or a shadow — except, until the robot is
-// unknown_free_radius_m from where it started, within that radius: the lidar cannot see
-// the ground there and nothing has seen the robot's surroundings yet.
+// where the lidar looked means a drop, a hole or a shadow — except within
+// unknown_free_radius_m of where the robot started: the ground the lidar could not see
+// from there, which the robot was set down on.
 // So are unseen entries within unknown_near_lethal_m of a lethal cell (a sparse lidar
 // does not see the near side of a wall beside it). The settling's negative reason on an
 // unknown cell (ground around the footprint, none under part of it) is not trusted on
@@ -49,7 +49,7 @@ struct LocalPlannerConfig {
   std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
   double unknown_free_radius_m = 2.0;
   double unknown_near_lethal_m = 0.5;
-  double rim_margin_m = 0.3;
+  double rim_margin_m = 0.6;
   double cost_weight = 0.3;
   double clearance_m = 0.3;
   double clearance_weight = 0.3;
@@ -102,7 +102,7 @@ class LocalPlanner {
   std::vector<std::uint8_t> reach_;  // per cell: 2 within unknown_free_radius_m, 1 within a sweep's reach
   std::vector<std::uint8_t> remembered_;  // per entry: unseen now, seen traversable by the mid range
   Pose2D start_;  // the first costmap's pose
-  bool has_start_ = false, starting_ = true;
+  bool has_start_ = false;
 };
 
 }  // namespace talus::nav

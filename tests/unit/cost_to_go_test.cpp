@@ -19,6 +19,7 @@ using talus::nav::CostToGoConfig;
 using talus::nav::kCostLethal;
 using talus::nav::kHeadings;
 using talus::nav::kReasonRoughness;
+using talus::nav::kReasonSlope;
 using talus::nav::kReasonStep;
 using talus::nav::Pose2D;
 
@@ -95,11 +96,13 @@ TEST(CostToGo, WayLeadsRoundAWallThroughItsGap) {
   EXPECT_TRUE(through_gap);
 }
 
-TEST(CostToGo, GroundLethalForRoughnessAloneCostsTheMostAndIsCrossed) {
+TEST(CostToGo, GroundLethalForRoughnessOrSlopeAloneCostsTheMostAndIsCrossed) {
   Field f;
   f.fill(5, -25, 5.5, 25, 0);
   for (auto iy = f.grid.lattice(-25.0); iy < f.grid.lattice(25.0); ++iy) {
-    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) f.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonRoughness});
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) {
+      f.grid.at({ix, iy}).fill(CellCost{kCostLethal, static_cast<std::uint8_t>(kReasonRoughness | kReasonSlope)});
+    }
   }
   CostToGo planner(config(), kSide, kRes);
   planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
