@@ -32,8 +32,9 @@ if(TALUS_BUILD_BENCHMARKS)
   target_link_libraries(bench_raycast PRIVATE talus_platform benchmark::benchmark)
 endif()
 
-# talus-eval: perception scored against labelled data (tools/eval/).
-add_library(talus_eval STATIC eval/ground_score.cpp eval/traversability_score.cpp eval/error_map.cpp)
+# talus-eval: perception scored against labelled data, missions tabled (tools/eval/).
+add_library(talus_eval STATIC eval/ground_score.cpp eval/traversability_score.cpp eval/error_map.cpp
+                              eval/mission_table.cpp)
 target_link_libraries(talus_eval PUBLIC talus_platform)
 add_executable(talus-eval eval/talus_eval.cpp)
 target_link_libraries(talus-eval PRIVATE talus_eval talus_platform)

@@ -111,12 +111,15 @@ int record_run(const RecordRequest& request) {
                                   static_cast<double>(executive.schedule().base_period_ns));
   }
   const double total_s = seconds(static_cast<std::int64_t>(ticks) * executive.schedule().base_period_ns);
-  std::fprintf(stderr, "talus: %s run, %s time, %.1f s (%" PRIu64 " ticks), recording %s\n",
-               header.app.c_str(), header.mode.c_str(), total_s, ticks, log_path.c_str());
+  if (!request.quiet) {
+    std::fprintf(stderr, "talus: %s run, %s time, %.1f s (%" PRIu64 " ticks), recording %s\n",
+                 header.app.c_str(), header.mode.c_str(), total_s, ticks, log_path.c_str());
+  }
 
   // The status line: progress, speed, and every task's slips, overruns and misses summed
   // (the table at the end breaks them down per task).
   const auto progress = [&](const rt::ExecutiveStatus& s) {
+    if (request.quiet) return;
     char line[200];
     const double done_s = seconds(static_cast<std::int64_t>(s.ticks) * executive.schedule().base_period_ns);
     const RunTotals t = totals(executive);
@@ -150,23 +153,25 @@ int record_run(const RecordRequest& request) {
   const std::string accounting = executive.accounting_table();
   journal.note(rt::log::RecordType::kAccounting, std::as_bytes(std::span(accounting.data(), accounting.size())));
   journal.finish(executive.ticks_run());
-  std::fputs(accounting.c_str(), stdout);
   app->write_artifacts(request.out_dir);
-  if (const std::string report = app->report(); !report.empty()) std::fputs(report.c_str(), stdout);
-  std::printf("recorded %" PRIu64 " records (%" PRIu64 " bytes), dropped %" PRIu64
-              "; heap allocations after init: %" PRIu64 "\n",
-              recorder.written_records(), recorder.written_bytes(), recorder.dropped_records(), allocations);
+  if (!request.quiet) {
+    std::fputs(accounting.c_str(), stdout);
+    if (const std::string report = app->report(); !report.empty()) std::fputs(report.c_str(), stdout);
+    std::printf("recorded %" PRIu64 " records (%" PRIu64 " bytes), dropped %" PRIu64
+                "; heap allocations after init: %" PRIu64 "\n",
+                recorder.written_records(), recorder.written_bytes(), recorder.dropped_records(), allocations);
+  }
 
   std::optional<bool> verified;
   int exit_code = 0;
   if (request.verify_after) {
     const ReplayOutcome outcome = replay_log(log_path, true);
-    std::fputs(outcome.report.c_str(), stdout);
+    if (!request.quiet || outcome.exit_code != 0) std::fputs(outcome.report.c_str(), stdout);
     verified = outcome.exit_code == 0;
     exit_code = outcome.exit_code;
   }
   write_summary(request.out_dir + "/summary.json", header, *app, recorder, allocations, verified);
-  std::printf("summary: %s/summary.json\n", request.out_dir.c_str());
+  if (!request.quiet) std::printf("summary: %s/summary.json\n", request.out_dir.c_str());
   if (allocations != 0) exit_code = 1;
   return exit_code;
 }

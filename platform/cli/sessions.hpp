@@ -17,6 +17,8 @@ struct RecordRequest {
   std::optional<double> duration_s;  // likewise, in logical seconds
   bool verify_after = true;          // replay the fresh log with --verify semantics
   std::string watchdog_device;       // hardware watchdog to kick, "" for none
+  bool quiet = false;                // no status lines, table or report on the terminal (a batch of
+                                     // runs prints its own); errors and warnings still
   // Virtual time only: called after every tick, for tools that score a run as it goes.
   std::function<void(const Application&)> after_tick;
 };

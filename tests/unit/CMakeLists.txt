@@ -36,6 +36,8 @@ talus_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS talus_
 talus_test(cost_to_go_test SOURCES cost_to_go_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(local_planner_test SOURCES local_planner_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(planned_drive_test SOURCES planned_drive_test.cpp LIBS talus_platform)
+talus_test(eval_missions_test SOURCES eval_missions_test.cpp LIBS talus_eval)
+add_dependencies(eval_missions_test talus-eval)
 talus_test(sim_odometry_test SOURCES sim_odometry_test.cpp LIBS talus_platform)
 talus_test(ground_segmentation_test SOURCES ground_segmentation_test.cpp LIBS talus_eval talus_rt ${TALUS_MALLOC_INTERPOSER})
 add_dependencies(ground_segmentation_test talus-eval)

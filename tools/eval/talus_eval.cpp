@@ -3,6 +3,7 @@
 //   talus-eval ground --bin SCAN.bin --label SCAN.label
 //   talus-eval ground --dir DIR          (every NAME.bin with a NAME.label beside it)
 //   talus-eval traversability --world NAME --platform ROBOT
+//   talus-eval missions [--platforms A,B] [--worlds A,B] [--seeds N] [--drive planned|scripted]
 //
 // Prints a line per scan and a total; the last line is a JSON object.
 #include <algorithm>
@@ -30,6 +31,7 @@
 #include "platform/sim/world/world_loader.hpp"
 #include "platform/version.hpp"
 #include "tools/eval/ground_score.hpp"
+#include "tools/eval/mission_table.hpp"
 #include "tools/eval/traversability_score.hpp"
 
 namespace {
@@ -43,12 +45,20 @@ constexpr const char* kUsage =
     "commands:\n"
     "  ground          ground segmentation against SemanticKITTI labels (precision, recall, F1, ms/scan)\n"
     "  traversability  the short-range costmap against the simulator's ground truth, scan by scan\n"
+    "  missions        every built-in world for each robot: the seed system's field table\n"
     "\n"
     "  talus-eval <command> --help    options of one command\n";
 
 struct Scan {
   std::string name, bin, label;
 };
+
+// A fresh directory under /tmp for runs no one asked to keep.
+std::string temporary_directory() {
+  char pattern[] = "/tmp/talus-eval-XXXXXX";
+  if (::mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a temporary directory");
+  return pattern;
+}
 
 std::vector<Scan> scans_in(const std::string& dir) {
   std::vector<Scan> scans;
@@ -157,12 +167,7 @@ int traversability_command(int argc, char** argv) {
   talus::platform::sim::add_sim_documents(
       request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", "", "scripted"});
   const auto out = cl.value("--out");
-  std::string scratch;
-  if (!out) {
-    char pattern[] = "/tmp/talus-eval-XXXXXX";
-    if (::mkdtemp(pattern) == nullptr) throw std::runtime_error("cannot create a temporary directory");
-    scratch = pattern;
-  }
+  const std::string scratch = out ? "" : temporary_directory();
   request.out_dir = out ? *out : scratch;
   request.duration_s = cl.number("--duration-s");
   request.verify_after = false;
@@ -248,10 +253,111 @@ int traversability_command(int argc, char** argv) {
   return 0;
 }
 
+// "a,b,c" split at the commas.
+std::vector<std::string> list(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) items.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return items;
+}
+
+// The built-in worlds' names, in order.
+std::vector<std::string> built_in_worlds() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TALUS_SOURCE_CONFIG_DIR) + "/worlds")) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string read_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return {};
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  std::fclose(f);
+  return text;
+}
+
+int missions_command(int argc, char** argv) {
+  CommandLine cl("missions",
+                 "Runs every built-in world for each robot in the simulator (virtual time), a line per\n"
+                 "mission as it ends, then per robot the seed system's field figures: distance, average\n"
+                 "speed while moving, autonomous recoveries and critical failures per km, and the share\n"
+                 "of missions that reached every goal, with the seed's own figures beside them. No\n"
+                 "pairing is skipped: every built-in world has a way for every robot (the stairs world\n"
+                 "a ramp beside its stairs). The last line is a JSON object.",
+                 {{"--platforms", "A,B", "robots (default husky,telemax,xmaxx,spot)"},
+                  {"--worlds", "A,B", "worlds: built-in names or files (default every built-in world)"},
+                  {"--seeds", "N", "missions per pairing, seeds 1 to N (default 1)"},
+                  {"--drive", "planned|scripted", "who drives (default planned)"},
+                  {"--verify", "", "replay every mission and compare it bit for bit"},
+                  {"--out", "DIR", "keep every mission's run here, DIR/ROBOT/WORLD/seedN (default: a temporary directory)"}});
+  if (!cl.parse(argc, argv)) return 0;
+  const std::vector<std::string> platforms = list(cl.value_or("--platforms", "husky,telemax,xmaxx,spot"));
+  const auto worlds_given = cl.value("--worlds");
+  const std::vector<std::string> worlds = worlds_given ? list(*worlds_given) : built_in_worlds();
+  const std::uint64_t seeds = cl.unsigned_value("--seeds").value_or(1);
+  const std::string drive = cl.value_or("--drive", "planned");
+  if (drive != "planned" && drive != "scripted") throw UsageError("--drive: planned or scripted, not '" + drive + "'");
+  if (platforms.empty() || worlds.empty() || seeds == 0) throw UsageError("nothing to run");
+  const auto out = cl.value("--out");
+  const std::string root = out ? *out : temporary_directory();
+
+  std::vector<talus::eval::MissionResult> results;
+  const std::size_t total = platforms.size() * worlds.size() * seeds;
+  for (const std::string& platform : platforms) {
+    for (const std::string& world : worlds) {
+      for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+        talus::platform::cli::RecordRequest request;
+        request.header.app = "sim";
+        request.header.mode = "virtual";
+        request.header.build = talus::platform::kBuildId;
+        request.header.seed = seed;
+        talus::platform::sim::add_sim_documents(request.header, {world, platform, "", "", "", drive});
+        const std::string name = std::filesystem::path(world).stem().string();
+        request.out_dir = root + "/" + platform + "/" + name + "/seed" + std::to_string(seed);
+        request.verify_after = cl.flag("--verify");
+        request.quiet = true;
+        const int code = talus::platform::cli::record_run(request);
+        std::string error;
+        const auto result = talus::eval::read_mission_summary(read_file(request.out_dir + "/summary.json"), error);
+        if (!result) {
+          std::fprintf(stderr, "talus-eval: %s on %s, seed %llu: exit code %d, %s\n", platform.c_str(), name.c_str(),
+                       static_cast<unsigned long long>(seed), code, error.c_str());
+          return code != 0 ? code : 1;
+        }
+        results.push_back(*result);
+        results.back().seed = seed;
+        std::printf("[%zu/%zu] %-8s %-10s seed %llu: %7.1f m  avg %4.2f m/s  goals %llu/%llu  critical failures %llu"
+                    "  %6.1f s%s\n",
+                    results.size(), total, platform.c_str(), name.c_str(), static_cast<unsigned long long>(seed),
+                    result->distance_m, result->avg_speed_mps, static_cast<unsigned long long>(result->goals_reached),
+                    static_cast<unsigned long long>(result->goals),
+                    static_cast<unsigned long long>(result->critical_failures), result->sim_time_s,
+                    code != 0 ? "  (the run itself failed: see its directory)" : "");
+        std::fflush(stdout);
+      }
+    }
+  }
+  if (!out) std::filesystem::remove_all(root);
+  const auto robots = talus::eval::tally(results);
+  std::printf("\nmissions, %s drive:\n%s", drive.c_str(), talus::eval::format_table(robots).c_str());
+  std::printf("%s\n", talus::eval::format_json(robots, drive).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   static constexpr talus::platform::cli::Subcommand kCommands[] = {{"ground", ground_command},
-                                                                   {"traversability", traversability_command}};
+                                                                   {"traversability", traversability_command},
+                                                                   {"missions", missions_command}};
   return talus::platform::cli::run_subcommands("talus-eval", kUsage, kCommands, argc, argv);
 }
