@@ -35,8 +35,10 @@ talus_test(route_follower_test SOURCES route_follower_test.cpp LIBS talus_nav)
 talus_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS talus_nav)
 talus_test(cost_to_go_test SOURCES cost_to_go_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(local_planner_test SOURCES local_planner_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
-talus_test(planned_drive_test SOURCES planned_drive_test.cpp LIBS talus_platform)
-talus_test(eval_missions_test SOURCES eval_missions_test.cpp LIBS talus_eval)
+# Closed loop in planned mode: minutes under AddressSanitizer, and the planners' tasks run
+# under it anyway in every scripted mission of sim_scenario_test.
+talus_test(planned_drive_test SOURCES planned_drive_test.cpp LIBS talus_platform LABELS no-sanitizer)
+talus_test(eval_missions_test SOURCES eval_missions_test.cpp LIBS talus_eval LABELS no-sanitizer)
 add_dependencies(eval_missions_test talus-eval)
 talus_test(sim_odometry_test SOURCES sim_odometry_test.cpp LIBS talus_platform)
 talus_test(ground_segmentation_test SOURCES ground_segmentation_test.cpp LIBS talus_eval talus_rt ${TALUS_MALLOC_INTERPOSER})
