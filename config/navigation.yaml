@@ -54,9 +54,9 @@ local_planner:               # motion primitives scored on the short range (nav/
   reverse_speed_fraction: 0.3   # of the top speed (wheels and tracks; 0: never back up)
   lateral_speed_fraction: 0.5   # of the top speed (legged)
   unknown_cost: 100          # the risk posture: what an unseen cell costs (254: never enter one) ...
-  unknown_free_radius_m: 2.0 # ... this close to the robot, where the lidar cannot see the ground,
-                             # and where the mid range saw ground (anywhere, until the robot is this
-                             # far from its start); farther, unseen is lethal: a drop, a hole
+  blind_margin_m: 0.3        # ... where the mid range saw ground, and within this beyond the
+                             # lidars' blind radius of the start (the robot's height over its lowest
+                             # beam: 2.05 m for the Husky); unseen by both, lethal: a drop, a hole
   unknown_near_lethal_m: 0.5 # ... and lethal this close to a lethal cell (the near side of a wall)
   rim_margin_m: 0.6          # no closer than this to unseen ground the lidar should have seen:
                              # a footprint just over a drop still has ground under every part

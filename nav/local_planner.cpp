@@ -105,8 +105,7 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
   for (std::size_t y = 0; y < side; ++y) {
     for (std::size_t x = 0; x < side; ++x) {
       const double cx = (static_cast<double>(x) + 0.5) * res - half, cy = (static_cast<double>(y) + 0.5) * res - half;
-      const double r = std::hypot(cx, cy);
-      reach_[y * side + x] = r <= config.unknown_free_radius_m ? 2 : r <= reach_m ? 1 : 0;
+      reach_[y * side + x] = std::hypot(cx, cy) <= reach_m ? 1 : 0;
     }
   }
 }

@@ -99,7 +99,7 @@ class LocalPlanner {
   LocalPlannerConfig config_;
   std::vector<std::uint8_t> clearance_;
   std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
-  std::vector<std::uint8_t> reach_;  // per cell: 2 within unknown_free_radius_m, 1 within a sweep's reach
+  std::vector<std::uint8_t> reach_;  // per cell: within a sweep's reach
   std::vector<std::uint8_t> remembered_;  // per entry: unseen now, seen traversable by the mid range
   Pose2D start_;  // the first costmap's pose
   bool has_start_ = false;

@@ -1,9 +1,30 @@
 #include "platform/config/planning_config.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "platform/config/config_reader.hpp"
 #include "platform/config/navigation_config.hpp"
 
 namespace talus::platform {
+
+namespace {
+
+// How far out the robot's lidars first see flat ground: the farthest of them, each at its
+// height over the tangent of its lowest beam (a VLP-16 0.55 m up: 2.05 m).
+double blind_radius_m(const RobotConfig& robot) {
+  double farthest = 0;
+  for (const LidarMount& lidar : robot.lidars) {
+    double lowest_deg = 0;
+    for (std::size_t i = 0; i < lidar.model.lasers; ++i) lowest_deg = std::min(lowest_deg, lidar.model.elevation_deg[i]);
+    const double height_m = lidar.base_from_sensor.to_pose().z_m;
+    if (lowest_deg < 0 && height_m > 0) farthest = std::max(farthest, height_m / std::tan(-lowest_deg * std::numbers::pi / 180));
+  }
+  return farthest;
+}
+
+}  // namespace
 
 PlanningConfig parse_planning_config(const std::string& text, const std::string& file, const RobotConfig& robot) {
   const ConfigReader r(text, file);
@@ -21,7 +42,8 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   const YAML::Node l = r.map(r.root(), "local_planner", "");
   r.allow_only(l, "local_planner",
                {"speeds", "curvatures", "continuations", "turn_rates", "lateral_speeds", "first_s", "min_horizon_s",
-                "max_horizon_s", "reach_fraction", "reverse_speed_fraction", "lateral_speed_fraction", "unknown_cost", "unknown_free_radius_m", "unknown_near_lethal_m", "rim_margin_m",
+                "max_horizon_s", "reach_fraction", "reverse_speed_fraction", "lateral_speed_fraction", "unknown_cost",
+                "blind_margin_m", "unknown_near_lethal_m", "rim_margin_m",
                 "cost_weight", "clearance_m", "clearance_weight", "smoothness_weight", "reverse_weight", "safe_weight",
                 "waypoint_tolerance_m"});
   const std::string s = "local_planner";
@@ -44,7 +66,8 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
 
   nav::LocalPlannerConfig& lp = c.local;
   lp.unknown_cost = static_cast<std::uint8_t>(r.required_in_range<std::uint32_t>(l, "unknown_cost", s, 0, nav::kCostLethal));
-  lp.unknown_free_radius_m = r.required_in_range<double>(l, "unknown_free_radius_m", s, 0.0, radius_m);
+  lp.unknown_free_radius_m =
+      std::min(radius_m, blind_radius_m(robot) + r.required_in_range<double>(l, "blind_margin_m", s, 0.0, radius_m));
   lp.unknown_near_lethal_m = r.required_in_range<double>(l, "unknown_near_lethal_m", s, 0.0, 5.0);
   lp.rim_margin_m = r.required_in_range<double>(l, "rim_margin_m", s, 0.0, 5.0);
   lp.cost_weight = r.required_in_range<double>(l, "cost_weight", s, 0.0, 100.0);
