@@ -47,7 +47,7 @@ namespace talus::nav {
 
 struct LocalPlannerConfig {
   std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
-  double unknown_free_radius_m = 2.0;
+  double unknown_free_radius_m = 2.0;  // the lidars cannot see the ground this close (platform: from their mounts)
   double unknown_near_lethal_m = 0.5;
   double rim_margin_m = 0.6;
   double cost_weight = 0.3;
