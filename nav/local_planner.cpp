@@ -141,8 +141,13 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       const bool start_area = std::hypot(ox - start_.x_m, oy - start_.y_m) <= config_.unknown_free_radius_m;
       for (std::size_t h = 0; h < kHeadings; ++h) {
         if (headings[h].cost != kCostUnknown) continue;
-        const std::uint8_t then = seen[(h + turn) % kHeadings].cost;
-        remembered[h] = then <= kCostMaxTraversable || (start_area && then == kCostUnknown) ? 1 : 0;
+        const std::size_t at = (h + turn) % kHeadings;
+        const std::uint8_t then = seen[at].cost;
+        // A small footprint at the mid range's coarse cells often finds too few points at
+        // one heading and enough at the next: the ground was seen all the same.
+        const bool beside = seen[(at + 1) % kHeadings].cost <= kCostMaxTraversable &&
+                            seen[(at + kHeadings - 1) % kHeadings].cost <= kCostMaxTraversable;
+        remembered[h] = then <= kCostMaxTraversable || (then == kCostUnknown && (beside || start_area)) ? 1 : 0;
         any_remembered = any_remembered || remembered[h] != 0;
       }
     }

@@ -30,15 +30,21 @@ TEST(PlannedDrive, StopsBeforeAWallAcrossTheWayAndOffTheWorldsEdge) {
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
 
-TEST(PlannedDrive, FindsTheGapInAWallAndReachesTheGoal) {
-  const std::string dir = fresh_dir("planned-wall-gap");
-  ASSERT_EQ(record_sim(dir, test_world("wall_gap"), "husky", 0, std::nullopt, true, "", "planned"), 0);
+class EveryRobot : public testing::TestWithParam<const char*> {};
+
+TEST_P(EveryRobot, FindsTheGapInAWallAndReachesTheGoal) {
+  const std::string robot = GetParam();
+  const std::string dir = fresh_dir("planned-wall-gap-" + robot);
+  ASSERT_EQ(record_sim(dir, test_world("wall_gap"), robot, 0, std::nullopt, true, "", "planned"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
-  EXPECT_LT(summary_number(summary, "sim_time_s"), 40.0) << summary;  // 22 m at up to 1 m/s, round the wall
+  EXPECT_LT(summary_number(summary, "sim_time_s"), 40.0) << summary;  // 22 m round the wall, at a walk or faster
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
+
+INSTANTIATE_TEST_SUITE_P(PlannedDrive, EveryRobot, testing::Values("husky", "telemax", "xmaxx", "spot"),
+                         [](const auto& robot) { return std::string(robot.param); });
 
 }  // namespace
