@@ -54,7 +54,6 @@ void CostToGo::unlink(std::uint32_t cell) noexcept {
 
 void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, double robot_x_m,
                     double robot_y_m) noexcept {
-  ++plans_;
   origin_ = costs.origin();
   const auto units = [](double per_cell) { return static_cast<std::uint16_t>(std::lround(per_cell * kUnitsPerCell)); };
   const std::uint16_t unknown = units(config_.unknown_factor), hardest = units(1 + config_.cost_weight);

@@ -63,7 +63,6 @@ class CostToGo {
 
   bool goal_in_window() const noexcept { return goal_in_window_; }
   std::uint64_t cells_settled() const noexcept { return settled_; }  // in the last plan
-  std::uint64_t plans() const noexcept { return plans_; }
 
  private:
   static constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
@@ -84,7 +83,7 @@ class CostToGo {
   std::vector<std::uint32_t> next_, previous_;  // the bucket lists
   std::vector<std::uint32_t> buckets_;
   bool goal_in_window_ = false;
-  std::uint64_t settled_ = 0, plans_ = 0;
+  std::uint64_t settled_ = 0;
 };
 
 }  // namespace talus::nav

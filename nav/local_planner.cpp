@@ -111,6 +111,10 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
 }
 
 void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept {
+  if (!has_start_) {
+    start_ = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
+    has_start_ = true;
+  }
   const std::size_t side = library_.config().cells_per_side;
   const double res = library_.config().resolution_m, half = 0.5 * res * static_cast<double>(side);
   const double c = std::cos(costmap.pose.yaw_rad), s = std::sin(costmap.pose.yaw_rad);
@@ -159,10 +163,6 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
 
 LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
                                const Twist2D& current) noexcept {
-  if (!has_start_) {
-    start_ = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
-    has_start_ = true;
-  }
   prepare(costmap, mid_range);
   return score(costmap, to_go, current);
 }

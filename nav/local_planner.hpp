@@ -4,23 +4,25 @@
 // safe continuations and the best of them — not a single best path, which a costmap
 // blinder than it looks would make brittle.
 //
-// A primitive is safe when no entry of its sweep is lethal. An entry the short range has
-// not seen is what the robot's risk posture says, unknown_cost (254: never enter one),
-// where the mid-range layer (the scans of the last seconds registered, and what it saw
-// before) saw traversable ground: the short range's ring is a second long, too short to
-// remember the ground the robot is about to drive over at walking speed, and a single
-// scan leaves gaps between its rings. Unseen by both, an entry is lethal — no return
-// where the lidar looked means a drop, a hole or a shadow — except within
-// unknown_free_radius_m of where the robot started: the ground the lidar could not see
-// from there, which the robot was set down on.
-// So are unseen entries within unknown_near_lethal_m of a lethal cell (a sparse lidar
-// does not see the near side of a wall beside it). The settling's negative reason on an
-// unknown cell (ground around the footprint, none under part of it) is not trusted on
-// its own: a single scan's gaps between rings look the same as a rim; the mid range tells.
-// And so is every entry within rim_margin_m of a cell unseen at every heading and not
-// remembered so: a footprint barely overhanging a drop still finds ground under each of
-// its parts, so the costmap calls the last cells before the edge traversable. Among the
-// safe ones, a score in metres per second:
+// A primitive is safe when no entry of its sweep is lethal. What the short range has not
+// seen is judged so:
+//   - unseen but remembered — the mid-range layer (the last scans registered, and what it
+//     saw before) has traversable ground there at that heading or at both neighbouring
+//     ones, or it lies within unknown_free_radius_m of where the robot started (ground the
+//     lidar could not see from there, which the robot was set down on) — costs what the
+//     risk posture says, unknown_cost (254: never enter one). The short range's ring is a
+//     second long, too short to remember the ground just ahead at walking speed, and a
+//     single scan leaves gaps between its rings;
+//   - unseen and not remembered — no return where the lidar looked: a drop, a hole, a
+//     shadow — is lethal, and so is every entry within rim_margin_m of such a cell: a
+//     footprint barely overhanging a drop still finds ground under each of its parts, so
+//     the costmap calls the last cells before the edge traversable;
+//   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
+//     not see the near side of a wall beside it.
+// The settling's negative reason on an unknown cell (ground around the footprint, none
+// under part of it) is not trusted on its own: between a single scan's rings it looks the
+// same as a rim; the mid range tells. Among the safe primitives, a score in metres per
+// second:
 //   progress   — how fast it brings the robot down the mid-range cost to go (cost_to_go.hpp)
 //   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
 //   − clearance — up to clearance_weight as its sweep comes closer than clearance_m to a
@@ -84,24 +86,19 @@ class LocalPlanner {
   LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
                    const Twist2D& current) noexcept;
 
-  // Per cell of the last costmap, the distance to the nearest lethal one in half cells (to 255).
-  const std::vector<std::uint8_t>& clearance() const noexcept { return clearance_; }
-  const MotionPrimitiveLibrary& library() const noexcept { return library_; }
-
   // select()'s two halves, apart for the benchmark: what it derives from the costmaps
   // once (the distance transforms, the mid range's memory), then the primitives scored.
   void prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept;
   LocalPlan score(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) const noexcept;
 
  private:
-
   const MotionPrimitiveLibrary& library_;
   LocalPlannerConfig config_;
-  std::vector<std::uint8_t> clearance_;
+  std::vector<std::uint8_t> clearance_;  // per cell, chamfer distance to a lethal one, in half cells
   std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
   std::vector<std::uint8_t> reach_;  // per cell: within a sweep's reach
   std::vector<std::uint8_t> remembered_;  // per entry: unseen now, seen traversable by the mid range
-  Pose2D start_;  // the first costmap's pose
+  Pose2D start_;  // the first costmap's pose (prepare() takes it)
   bool has_start_ = false;
 };
 

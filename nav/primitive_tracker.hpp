@@ -18,7 +18,7 @@ namespace talus::nav {
 
 struct PrimitiveTrackerConfig {
   double k_along = 1.0;          // 1/s
-  double k_cross = 2.0;          // 1/m²... per metre of cross error per m/s
+  double k_cross = 2.0;          // rad/s of yaw rate per metre of cross error per m/s of speed
   double k_yaw = 2.0;            // per m/s
   double k_turn = 1.0;           // 1/s
   double k_cross_lateral = 1.0;  // 1/s, legged only

@@ -17,9 +17,11 @@ void MidRangePlannerTask::step(const rt::TaskContext&) {
 
 LocalPlannerTask::LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library,
                                    const nav::LocalPlannerConfig& config, const ShortRangeTask& short_range,
-                                   const MidRangePlannerTask& mid_range_planner, nav::WaypointRoute& route)
+                                   const MidRangeTask& mid_range, const MidRangePlannerTask& mid_range_planner,
+                                   nav::WaypointRoute& route)
     : planner_(library, config),
       short_range_(short_range),
+      mid_range_(mid_range),
       mid_range_planner_(mid_range_planner),
       route_(route),
       output_(journal, "local_plan", "local_planner") {
@@ -36,8 +38,8 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
     if (route_.done()) {
       state_.plan = {};
     } else {
-      state_.plan = planner_.select(costmap, mid_range_planner_.mid_range().layer().grid(),
-                                    mid_range_planner_.cost_to_go(), state_.plan.twist);
+      state_.plan = planner_.select(costmap, mid_range_.layer().grid(), mid_range_planner_.cost_to_go(),
+                                    state_.plan.twist);
       ++state_.plans;
       if (state_.plan.status == nav::LocalPlanStatus::kNothingSafe) ++state_.nothing_safe;
       if (state_.plan.status == nav::LocalPlanStatus::kNoRoute) ++state_.no_route;

@@ -34,7 +34,6 @@ class MidRangePlannerTask final : public rt::Task {
   MidRangePlannerTask(const nav::CostToGoConfig& config, const MidRangeTask& mid_range, const nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
-  const MidRangeTask& mid_range() const noexcept { return mid_range_; }
 
  private:
   const MidRangeTask& mid_range_;
@@ -45,8 +44,8 @@ class MidRangePlannerTask final : public rt::Task {
 class LocalPlannerTask final : public rt::Task {
  public:
   LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library, const nav::LocalPlannerConfig& config,
-                   const ShortRangeTask& short_range, const MidRangePlannerTask& mid_range_planner,
-                   nav::WaypointRoute& route);
+                   const ShortRangeTask& short_range, const MidRangeTask& mid_range,
+                   const MidRangePlannerTask& mid_range_planner, nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   rt::RecordedChannel<PlanState>& output() noexcept { return output_; }
   const PlanState& state() const noexcept { return state_; }
@@ -54,6 +53,7 @@ class LocalPlannerTask final : public rt::Task {
  private:
   nav::LocalPlanner planner_;
   const ShortRangeTask& short_range_;
+  const MidRangeTask& mid_range_;
   const MidRangePlannerTask& mid_range_planner_;
   nav::WaypointRoute& route_;
   std::uint64_t next_sequence_ = 0;  // the first fused costmap not yet planned on

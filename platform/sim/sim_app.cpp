@@ -125,7 +125,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   route_ = std::make_unique<nav::WaypointRoute>(std::move(waypoints), planning.waypoint_tolerance_m);
   mid_range_planner_ = std::make_unique<MidRangePlannerTask>(planning.mid_range, *mid_range_, *route_);
   local_planner_ = std::make_unique<LocalPlannerTask>(journal, *primitives_, planning.local, *short_range_,
-                                                      *mid_range_planner_, *route_);
+                                                      *mid_range_, *mid_range_planner_, *route_);
   if (scripted_) {
     std::vector<nav::RoutePoint> route;
     for (const PathPoint& p : scripted_route(world_info_, kRouteStepS)) route.push_back({p.x_m, p.y_m, p.speed_mps});

@@ -17,7 +17,8 @@ struct SimDocuments {
   std::string drive = "scripted";  // the world's scripted drive, tracked; or "planned"
 };
 
-// Adds the documents to `header` (the drive as a document of its own, "drive"). Throws ConfigException naming a file it cannot read.
+// Adds the documents to `header`, the drive as a document of its own ("drive"). Throws
+// ConfigException naming a file it cannot read.
 void add_sim_documents(RunHeader& header, const SimDocuments& documents);
 
 }  // namespace talus::platform::sim

@@ -265,16 +265,6 @@ std::vector<std::string> list(const std::string& text) {
   return items;
 }
 
-// The built-in worlds' names, in order.
-std::vector<std::string> built_in_worlds() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(TALUS_SOURCE_CONFIG_DIR) + "/worlds")) {
-    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 std::string read_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) return {};
@@ -302,7 +292,8 @@ int missions_command(int argc, char** argv) {
   if (!cl.parse(argc, argv)) return 0;
   const std::vector<std::string> platforms = list(cl.value_or("--platforms", "husky,telemax,xmaxx,spot"));
   const auto worlds_given = cl.value("--worlds");
-  const std::vector<std::string> worlds = worlds_given ? list(*worlds_given) : built_in_worlds();
+  const std::vector<std::string> worlds =
+      worlds_given ? list(*worlds_given) : talus::platform::sim::builtin_world_names();
   const std::uint64_t seeds = cl.unsigned_value("--seeds").value_or(1);
   const std::string drive = cl.value_or("--drive", "planned");
   if (drive != "planned" && drive != "scripted") throw UsageError("--drive: planned or scripted, not '" + drive + "'");
