@@ -72,6 +72,8 @@ mid_range_planner:           # the cost to go on the mid-range grid (nav/cost_to
   cost_weight: 2.0           # a cell of the worst traversable cost costs 1 + this per metre
   unknown_factor: 1.5        # an unseen cell's cost per metre
   free_radius_m: 1.0         # never lethal this close to the robot
+  trusted_m: 10.0            # farther, what the mid range calls lethal costs the most (its grazing
+                             # views of holes, crests and slopes mislead it) unless the long range sees a wall
 
 tracking:                    # following the chosen primitive (nav/primitive_tracker.hpp)
   k_along: 1.0

@@ -52,22 +52,85 @@ void CostToGo::unlink(std::uint32_t cell) noexcept {
   if (next_[cell] != kNone) previous_[next_[cell]] = previous_[cell];
 }
 
-void CostToGo::plan(const CostGrid& costs, double goal_x_m, double goal_y_m, double robot_x_m,
-                    double robot_y_m) noexcept {
+std::uint16_t CostToGo::traversable_step(std::uint8_t cost) const noexcept {
+  return static_cast<std::uint16_t>(std::lround((1 + config_.cost_weight * cost / kCostMaxTraversable) * kUnitsPerCell));
+}
+
+void CostToGo::overlay(const NearView& near) noexcept {
+  const Costmap& map = near.costmap;
+  const double c = std::cos(map.pose.yaw_rad), s = std::sin(map.pose.yaw_rad);
+  const double half = 0.5 * near.resolution_m * static_cast<double>(near.cells_per_side);
+  const double inside = half - resolution_m_;  // a mid cell's samples all fall in the costmap
+  const auto span = static_cast<std::int64_t>(std::ceil(half / resolution_m_)) + 1;
+  const auto pu = static_cast<std::int64_t>(std::floor(map.pose.x_m / resolution_m_)) - origin_[0];
+  const auto pv = static_cast<std::int64_t>(std::floor(map.pose.y_m / resolution_m_)) - origin_[1];
+  const auto side = static_cast<std::int64_t>(side_);
+  for (std::int64_t v = std::max<std::int64_t>(0, pv - span); v <= std::min(side - 1, pv + span); ++v) {
+    for (std::int64_t u = std::max<std::int64_t>(0, pu - span); u <= std::min(side - 1, pu + span); ++u) {
+      const double x = (static_cast<double>(origin_[0] + u) + 0.5) * resolution_m_ - map.pose.x_m;
+      const double y = (static_cast<double>(origin_[1] + v) + 0.5) * resolution_m_ - map.pose.y_m;
+      const double rx = c * x + s * y, ry = -s * x + c * y;  // the robot frame
+      if (std::abs(rx) > inside || std::abs(ry) > inside) continue;
+      // The fine cells under a 3 x 3 pattern across the mid cell, at every heading: the
+      // best of them is the way through it (a gap the coarse footprint closes), and the
+      // cell is blocked only where every one the short range saw is lethal.
+      std::uint8_t best = kCostUnknown;
+      bool seen = false;
+      for (int j = -1; j <= 1; ++j) {
+        for (int i = -1; i <= 1; ++i) {
+          const double ox = rx + (c * i + s * j) * resolution_m_ / 3, oy = ry + (c * j - s * i) * resolution_m_ / 3;
+          const auto fx = static_cast<std::size_t>((ox + half) / near.resolution_m);
+          const auto fy = static_cast<std::size_t>((oy + half) / near.resolution_m);
+          const CellCost* headings = &map.cells[(fy * near.cells_per_side + fx) * kHeadings];
+          for (std::size_t h = 0; h < kHeadings; ++h) {
+            if (headings[h].cost == kCostUnknown) continue;
+            seen = true;
+            best = std::min(best, headings[h].cost);
+          }
+        }
+      }
+      if (!seen) continue;
+      std::uint16_t& step = step_[static_cast<std::size_t>(v * side + u)];
+      step = best <= kCostMaxTraversable ? traversable_step(best) : 0;
+    }
+  }
+}
+
+void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView* near, double goal_x_m,
+                    double goal_y_m, double robot_x_m, double robot_y_m) noexcept {
   origin_ = costs.origin();
   const auto units = [](double per_cell) { return static_cast<std::uint16_t>(std::lround(per_cell * kUnitsPerCell)); };
   const std::uint16_t unknown = units(config_.unknown_factor), hardest = units(1 + config_.cost_weight);
+  const double trusted_cells = config_.trusted_m / resolution_m_;
+  const double robot_u = robot_x_m / resolution_m_ - static_cast<double>(origin_[0]) - 0.5;
+  const double robot_v = robot_y_m / resolution_m_ - static_cast<double>(origin_[1]) - 0.5;
+  const auto within = [&](std::size_t u, std::size_t v) {
+    const double du = static_cast<double>(u) - robot_u, dv = static_cast<double>(v) - robot_v;
+    return du * du + dv * dv <= trusted_cells * trusted_cells;
+  };
   for (std::size_t v = 0; v < side_; ++v) {
     for (std::size_t u = 0; u < side_; ++u) {
       const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
       const CellCost c = worst_of(headings);
       std::uint16_t& step = step_[v * side_ + u];
-      if (c.cost == kCostLethal && (c.reasons & ~(kReasonRoughness | kReasonSlope)) == 0) step = hardest;  // see the header
-      else if (c.cost == kCostLethal) step = 0;
-      else if (c.cost == kCostUnknown) step = unknown;
-      else step = units(1 + config_.cost_weight * c.cost / kCostMaxTraversable);
+      if (c.cost == kCostLethal) {
+        const bool trusted = within(u, v);
+        bool blocks = trusted && (c.reasons & ~(kReasonRoughness | kReasonSlope)) != 0;  // see the header
+        if (!trusted) {
+          const double x = (static_cast<double>(origin_[0] + static_cast<std::int64_t>(u)) + 0.5) * resolution_m_;
+          const double y = (static_cast<double>(origin_[1] + static_cast<std::int64_t>(v)) + 0.5) * resolution_m_;
+          blocks = walls.get({walls.lattice(x), walls.lattice(y)}).cost == kCostLethal;
+        }
+        step = blocks ? 0 : hardest;
+      } else if (c.cost == kCostUnknown) {
+        // A rim, a hole or a shadow near the robot: the local planner will not enter it.
+        step = (c.reasons & kReasonNegative) != 0 && within(u, v) ? 0 : unknown;
+      } else {
+        step = traversable_step(c.cost);
+      }
     }
   }
+  if (near != nullptr) overlay(*near);
   const std::uint32_t robot = cell_at(robot_x_m, robot_y_m);
   if (robot != kNone) {
     const auto reach = static_cast<std::int64_t>(std::ceil(config_.free_radius_m / resolution_m_));

@@ -9,8 +9,17 @@
 // entered — unless roughness or slope alone made it lethal, which at this layer's coarse
 // cells and registered scans is as often the registration's noise as the ground's (the
 // mine's rough floor reads so in bands across the tunnel), so it costs the most a
-// traversable one does and the short range decides; an unknown one costs unknown_factor, so the search explores the unseen rather
-// than give up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
+// traversable one does and the short range decides. Farther than trusted_m from the robot
+// the layer sees the ground at grazing angles, and its steps and negatives there are as
+// often a crest's shadow or the foot of a slope as a hole (the mine's 12° ramp down from a
+// landing reads as a maze of them): there only the long range's walls block, and any other
+// lethal cell costs the most. An unknown one costs unknown_factor, so the search explores
+// the unseen rather than give up but prefers ground it has seen — except, within
+// trusted_m, one with the negative reason (ground around it, none under: a rim, a hole, a
+// shadow), which the local planner will not enter either; a traversable one
+// 1 + cost_weight × cost/252. Where the short range's fused costmap has seen a cell, its
+// verdict replaces all this: the best of its 0.1 m cells under the mid cell, so that a gap
+// the coarse footprint closes stays open, and blocked where all it saw there is lethal.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only
 // way to a goal beyond the window, and the way round a tunnel that turns outside it. The cells within
@@ -34,6 +43,7 @@
 #include "nav/planar_motion.hpp"
 #include "nav/rolling_grid.hpp"
 #include "nav/settling.hpp"
+#include "nav/short_range_layer.hpp"
 
 namespace talus::nav {
 
@@ -41,18 +51,28 @@ struct CostToGoConfig {
   double cost_weight = 2.0;     // a cell of cost 252 costs 1 + this per metre
   double unknown_factor = 1.5;  // an unseen cell's cost per metre
   double free_radius_m = 1.0;
+  double trusted_m = 10.0;  // farther from the robot, only the long range's walls block
   double reach_m = 10.0;        // settled around the robot at least this far
 };
 
 class CostToGo {
  public:
   using CostGrid = RollingGrid<std::array<CellCost, kHeadings>, 2>;
+  using WallGrid = RollingGrid<CellCost, 2>;  // the long range's (long_range_layer.hpp)
+  // The short range's fused costmap, centred on the robot at its pose.
+  struct NearView {
+    const Costmap& costmap;
+    std::size_t cells_per_side;
+    double resolution_m;
+  };
 
   CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, double resolution_m);
 
   // Plans toward (goal_x_m, goal_y_m) over `costs` (this planner's size and resolution)
-  // for a robot at (robot_x_m, robot_y_m); all in the costmap grid's frame.
-  void plan(const CostGrid& costs, double goal_x_m, double goal_y_m, double robot_x_m, double robot_y_m) noexcept;
+  // for a robot at (robot_x_m, robot_y_m), with the long range's `walls` and, where it has
+  // seen, the short range's `near` view; all in the costmap grid's frame.
+  void plan(const CostGrid& costs, const WallGrid& walls, const NearView* near, double goal_x_m, double goal_y_m,
+            double robot_x_m, double robot_y_m) noexcept;
 
   // The cost to go in metres of easy ground, bilinear between cell centres; +infinity
   // where no way leads or outside the window.
@@ -69,6 +89,10 @@ class CostToGo {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr double kUnitsPerCell = 100;  // integer cost of one cell's straight step on easy ground
 
+  // Where the short range has seen a cell, its verdict replaces the mid range's.
+  void overlay(const NearView& near) noexcept;
+  // The integer cost of entering a traversable cell of `cost` straight.
+  std::uint16_t traversable_step(std::uint8_t cost) const noexcept;
   void link(std::uint32_t cell, std::uint32_t distance) noexcept;
   void unlink(std::uint32_t cell) noexcept;
   // The window cell holding (x_m, y_m), or kNone.

@@ -12,6 +12,9 @@ namespace {
 // Chamfer steps in half cells: 2 straight, 3 diagonal (within 6 % of Euclid).
 constexpr unsigned kStraight = 2, kDiagonal = 3;
 
+// remembered_'s values.
+constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2;
+
 struct SweepTotals {
   std::uint32_t cost = 0, entries = 0;
   std::uint32_t clearance = 255;
@@ -35,7 +38,7 @@ bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTo
   for (const std::uint32_t entry : sweep) {
     const CellCost cell = view.cells[entry];
     const std::uint32_t c = cell.cost, near = view.clearance[entry / kHeadings];
-    const bool enterable = view.remembered[entry] != 0 && near >= view.unknown_near_lethal;
+    const bool enterable = view.remembered[entry] == kGround && near >= view.unknown_near_lethal;
     const std::uint32_t judged = view.rim[entry / kHeadings] < view.rim_margin ? kCostLethal
                                  : c != kCostUnknown                          ? c
                                  : enterable                                  ? view.unknown_cost
@@ -89,7 +92,10 @@ const char* to_string(LocalPlanStatus status) noexcept {
 }
 
 LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config)
-    : library_(library), config_(config) {
+    : library_(library),
+      config_(config),
+      obstacles_({library.config().cells_per_side + 16, library.config().cells_per_side + 16},
+                 library.config().resolution_m, 0) {
   const std::size_t side = library.config().cells_per_side;
   clearance_.assign(side * side, 0);
   rim_.assign(side * side, 0);
@@ -123,6 +129,7 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       (std::lround(costmap.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) +
        static_cast<long>(kHeadings)) %
       static_cast<long>(kHeadings));
+  obstacles_.centre_on({costmap.pose.x_m, costmap.pose.y_m});
   for (std::size_t cell = 0; cell < side * side; ++cell) {
     const CellCost* headings = &costmap.cells[cell * kHeadings];
     bool lethal = false, unseen = true, partly_unseen = false;
@@ -131,30 +138,44 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       unseen &= headings[h].cost == kCostUnknown;
       partly_unseen |= headings[h].cost == kCostUnknown;
     }
-    clearance_[cell] = lethal ? 0 : 255;
     std::uint8_t* remembered = &remembered_[cell * kHeadings];
-    std::fill_n(remembered, kHeadings, std::uint8_t{0});
+    std::fill_n(remembered, kHeadings, kForgotten);
     bool any_remembered = false;
-    if (partly_unseen && reach_[cell] != 0) {
-      // Where the mid range, which keeps what the robot saw coming, has ground for the
-      // footprint at that heading (its headings are the odometry frame's).
+    if (reach_[cell] != 0) {
       const double x = (static_cast<double>(cell % side) + 0.5) * res - half;
       const double y = (static_cast<double>(cell / side) + 0.5) * res - half;
       const double ox = costmap.pose.x_m + c * x - s * y, oy = costmap.pose.y_m + s * x + c * y;
-      const auto& seen = mid_range.get({mid_range.lattice(ox), mid_range.lattice(oy)});
-      const bool start_area = std::hypot(ox - start_.x_m, oy - start_.y_m) <= config_.unknown_free_radius_m;
+      // What the short range sees now goes into its memory; what it does not, comes out.
+      std::uint8_t& obstacle = obstacles_.at({obstacles_.lattice(ox), obstacles_.lattice(oy)});
       for (std::size_t h = 0; h < kHeadings; ++h) {
-        if (headings[h].cost != kCostUnknown) continue;
-        const std::size_t at = (h + turn) % kHeadings;
-        const std::uint8_t then = seen[at].cost;
-        // A small footprint at the mid range's coarse cells often finds too few points at
-        // one heading and enough at the next: the ground was seen all the same.
-        const bool beside = seen[(at + 1) % kHeadings].cost <= kCostMaxTraversable &&
-                            seen[(at + kHeadings - 1) % kHeadings].cost <= kCostMaxTraversable;
-        remembered[h] = then <= kCostMaxTraversable || (then == kCostUnknown && (beside || start_area)) ? 1 : 0;
-        any_remembered = any_remembered || remembered[h] != 0;
+        const auto bit = static_cast<std::uint8_t>(1u << ((h + turn) % kHeadings));
+        if (headings[h].cost == kCostLethal) obstacle = static_cast<std::uint8_t>(obstacle | bit);
+        else if (headings[h].cost != kCostUnknown) obstacle = static_cast<std::uint8_t>(obstacle & ~bit);
+      }
+      if (partly_unseen) {
+        // Where the mid range, which keeps what the robot saw coming, has ground for the
+        // footprint at that heading (its headings are the odometry frame's).
+        const auto& seen = mid_range.get({mid_range.lattice(ox), mid_range.lattice(oy)});
+        const bool start_area = std::hypot(ox - start_.x_m, oy - start_.y_m) <= config_.unknown_free_radius_m;
+        for (std::size_t h = 0; h < kHeadings; ++h) {
+          if (headings[h].cost != kCostUnknown) continue;
+          const std::size_t at = (h + turn) % kHeadings;
+          const std::uint8_t then = seen[at].cost;
+          // A small footprint at the mid range's coarse cells often finds too few points at
+          // one heading and enough at the next: the ground was seen all the same.
+          const bool beside = seen[(at + 1) % kHeadings].cost <= kCostMaxTraversable &&
+                              seen[(at + kHeadings - 1) % kHeadings].cost <= kCostMaxTraversable;
+          if ((obstacle >> at) & 1u) {
+            remembered[h] = kObstacle;
+            lethal = true;
+          } else if (then <= kCostMaxTraversable || (then == kCostUnknown && (beside || start_area))) {
+            remembered[h] = kGround;
+          }
+          any_remembered = any_remembered || remembered[h] != kForgotten;
+        }
       }
     }
+    clearance_[cell] = lethal ? 0 : 255;
     rim_[cell] = unseen && !any_remembered ? 0 : 255;
   }
   chamfer(clearance_, side);

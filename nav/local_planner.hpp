@@ -18,7 +18,9 @@
 //     footprint barely overhanging a drop still finds ground under each of its parts, so
 //     the costmap calls the last cells before the edge traversable;
 //   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
-//     not see the near side of a wall beside it.
+//     not see the near side of a wall beside it;
+//   - unseen where the short range last saw it lethal is lethal: the planner remembers what
+//     it saw in the odometry frame, and forgets an obstacle only on seeing the place free.
 // The settling's negative reason on an unknown cell (ground around the footprint, none
 // under part of it) is not trusted on its own: between a single scan's rings it looks the
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
@@ -43,6 +45,7 @@
 #include "nav/cost_to_go.hpp"
 #include "nav/motion_primitives.hpp"
 #include "nav/planar_motion.hpp"
+#include "nav/rolling_grid.hpp"
 #include "nav/short_range_layer.hpp"
 
 namespace talus::nav {
@@ -97,7 +100,13 @@ class LocalPlanner {
   std::vector<std::uint8_t> clearance_;  // per cell, chamfer distance to a lethal one, in half cells
   std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
   std::vector<std::uint8_t> reach_;  // per cell: within a sweep's reach
-  std::vector<std::uint8_t> remembered_;  // per entry: unseen now, seen traversable by the mid range
+  // Per entry, when unseen now: kForgotten, kGround (the mid range saw ground there) or
+  // kObstacle (the short range saw it lethal, and not free since).
+  std::vector<std::uint8_t> remembered_;
+  // What the short range last saw in the odometry frame, at its resolution: per cell, bit
+  // h set where heading h (the odometry frame's) was lethal. The ring forgets in a second
+  // what a robot passes in several: a pole that drops into the lidars' blind radius.
+  RollingGrid<std::uint8_t, 2> obstacles_;
   Pose2D start_;  // the first costmap's pose (prepare() takes it)
   bool has_start_ = false;
 };

@@ -12,6 +12,7 @@
 
 #include "nav/cost_to_go.hpp"
 #include "nav/local_planner.hpp"
+#include "nav/long_range_layer.hpp"
 #include "nav/mid_range_layer.hpp"
 #include "nav/motion_primitives.hpp"
 #include "nav/short_range_layer.hpp"
@@ -57,6 +58,18 @@ const MidRangeLayer& mid_range() {
   return *layer;
 }
 
+// The same scan in the long range's occupancy volume (no walls: the boxes are 0.6 m).
+const LongRangeLayer& long_range() {
+  static const LongRangeLayer* layer = [] {
+    auto* l = new LongRangeLayer(LongRangeConfig{});
+    l->follow(0.0, 0.0, 0.0);
+    l->insert(std::span<const RingPoint>(talus::tools::ring(16)), 0.0, 0.0, 0.0);
+    l->project();
+    return l;
+  }();
+  return *layer;
+}
+
 MotionPrimitiveConfig husky(bool over_ten_thousand) {
   MotionPrimitiveConfig c;
   c.max_speed_mps = 1.0;
@@ -75,7 +88,7 @@ void BM_LocalSelection(benchmark::State& state) {
   const MotionPrimitiveLibrary library(husky(state.range(0) != 0));
   LocalPlanner planner(library, LocalPlannerConfig{});
   CostToGo to_go(CostToGoConfig{}, kMidCells, kMidResolutionM);
-  to_go.plan(mid_range().grid(), 40.0, 3.0, 0.9, 0.0);
+  to_go.plan(mid_range().grid(), long_range().walls(), nullptr, 40.0, 3.0, 0.9, 0.0);
   LocalPlan plan;
   for (auto _ : state) {
     plan = planner.select(short_range().fused(), mid_range().grid(), to_go, {0.5, 0.0, 0.0});
@@ -102,7 +115,7 @@ void BM_LocalScoring(benchmark::State& state) {
   const MotionPrimitiveLibrary library(husky(state.range(0) != 0));
   LocalPlanner planner(library, LocalPlannerConfig{});
   CostToGo to_go(CostToGoConfig{}, kMidCells, kMidResolutionM);
-  to_go.plan(mid_range().grid(), 40.0, 3.0, 0.9, 0.0);
+  to_go.plan(mid_range().grid(), long_range().walls(), nullptr, 40.0, 3.0, 0.9, 0.0);
   planner.prepare(short_range().fused(), mid_range().grid());
   LocalPlan plan;
   for (auto _ : state) {
@@ -118,7 +131,7 @@ BENCHMARK(BM_LocalScoring)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 void BM_MidRangeReplan(benchmark::State& state) {
   CostToGo to_go(CostToGoConfig{}, kMidCells, kMidResolutionM);
   for (auto _ : state) {
-    to_go.plan(mid_range().grid(), 48.9, 10.0, 0.9, 0.0);
+    to_go.plan(mid_range().grid(), long_range().walls(), nullptr, 48.9, 10.0, 0.9, 0.0);
     benchmark::DoNotOptimize(to_go.at(0.9, 0.0));
   }
   state.counters["cells_settled"] = static_cast<double>(to_go.cells_settled());

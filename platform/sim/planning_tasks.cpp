@@ -2,9 +2,12 @@
 
 namespace talus::platform::sim {
 
-MidRangePlannerTask::MidRangePlannerTask(const nav::CostToGoConfig& config, const MidRangeTask& mid_range,
+MidRangePlannerTask::MidRangePlannerTask(const nav::CostToGoConfig& config, const ShortRangeTask& short_range,
+                                         const MidRangeTask& mid_range, const LongRangeTask& long_range,
                                          const nav::WaypointRoute& route)
-    : mid_range_(mid_range),
+    : short_range_(short_range),
+      mid_range_(mid_range),
+      long_range_(long_range),
       route_(route),
       cost_to_go_(config, mid_range.layer().grid().sides()[0], mid_range.layer().grid().resolution_m()) {}
 
@@ -12,7 +15,10 @@ void MidRangePlannerTask::step(const rt::TaskContext&) {
   const nav::MidRangeLayer& layer = mid_range_.layer();
   if (layer.updates() == 0 || route_.done()) return;
   const nav::Pose2D& goal = route_.current();
-  cost_to_go_.plan(layer.grid(), goal.x_m, goal.y_m, layer.pose().x_m, layer.pose().y_m);
+  const nav::ShortRangeLayer& short_range = short_range_.layer();
+  const nav::CostToGo::NearView near{short_range.fused(), short_range.cells_per_side(),
+                                     short_range.config().settling.resolution_m};
+  cost_to_go_.plan(layer.grid(), long_range_.layer().walls(), short_range.size() > 0 ? &near : nullptr, goal.x_m, goal.y_m, layer.pose().x_m, layer.pose().y_m);
 }
 
 LocalPlannerTask::LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library,

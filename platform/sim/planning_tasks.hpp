@@ -1,7 +1,8 @@
 #pragma once
 // The planners' tasks, thin wrappers over nav/ (DESIGN.md §3):
 //   mid_range_planner — after mid_range, at its rate: the cost to go toward the route's
-//     current waypoint over the mid-range grid (nav/cost_to_go.hpp);
+//     current waypoint over the mid-range grid, the short range's latest fused costmap
+//     where it saw and the long range's walls (nav/cost_to_go.hpp);
 //   local_planner — after short_range, at the scans' rate: advances the route, then picks
 //     a primitive on the latest fused costmap (nav/local_planner.hpp), from the first
 //     motion it chose last (what the robot is doing, as far as the plan goes);
@@ -15,6 +16,7 @@
 #include "nav/motion_primitives.hpp"
 #include "nav/primitive_tracker.hpp"
 #include "nav/waypoint_route.hpp"
+#include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
 #include "platform/sim/navigation_tasks.hpp"
 #include "platform/sim/short_range_task.hpp"
@@ -31,12 +33,15 @@ struct PlanState {
 
 class MidRangePlannerTask final : public rt::Task {
  public:
-  MidRangePlannerTask(const nav::CostToGoConfig& config, const MidRangeTask& mid_range, const nav::WaypointRoute& route);
+  MidRangePlannerTask(const nav::CostToGoConfig& config, const ShortRangeTask& short_range, const MidRangeTask& mid_range,
+                      const LongRangeTask& long_range, const nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
 
  private:
+  const ShortRangeTask& short_range_;
   const MidRangeTask& mid_range_;
+  const LongRangeTask& long_range_;
   const nav::WaypointRoute& route_;
   nav::CostToGo cost_to_go_;
 };

@@ -123,7 +123,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   std::vector<nav::Pose2D> waypoints;
   for (const Pose2& goal : world_info_.goals) waypoints.push_back({goal.x_m, goal.y_m, goal.yaw_rad});
   route_ = std::make_unique<nav::WaypointRoute>(std::move(waypoints), planning.waypoint_tolerance_m);
-  mid_range_planner_ = std::make_unique<MidRangePlannerTask>(planning.mid_range, *mid_range_, *route_);
+  mid_range_planner_ = std::make_unique<MidRangePlannerTask>(planning.mid_range, *short_range_, *mid_range_, *long_range_,
+                                                           *route_);
   local_planner_ = std::make_unique<LocalPlannerTask>(journal, *primitives_, planning.local, *short_range_,
                                                       *mid_range_, *mid_range_planner_, *route_);
   if (scripted_) {

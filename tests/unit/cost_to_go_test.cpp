@@ -28,8 +28,10 @@ constexpr double kRes = 0.25;
 
 struct Field {
   CostToGo::CostGrid grid{{kSide, kSide}, kRes, {}};
+  CostToGo::WallGrid walls{{64, 64}, 1.0, {}};  // the long range's: nothing seen
   Field() {
     grid.centre_on({0.0, 0.0});  // cells -100 .. 99: the window spans [-25, 25) m
+    walls.centre_on({0.0, 0.0});
     fill(-25, -25, 25, 25, 0);
   }
   // Every cell whose centre lies in [x0, x1) x [y0, y1), at every heading (lethal for a step).
@@ -46,14 +48,15 @@ struct Field {
 
 CostToGoConfig config() {
   CostToGoConfig c;
-  c.reach_m = 100;  // settle the whole window
+  c.reach_m = 100;    // settle the whole window
+  c.trusted_m = 100;  // and trust all of it
   return c;
 }
 
 TEST(CostToGo, OpenGroundIsTheDistance) {
   Field f;
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_TRUE(planner.goal_in_window());
   // 40 straight cells of 0.25 m.
   EXPECT_NEAR(planner.at(0.125, 0.125), 10.0, 1e-9);
@@ -68,7 +71,7 @@ TEST(CostToGo, CostlyGroundCostsMore) {
   Field f;
   f.fill(2, -25, 8, 25, 126);  // half the worst traversable cost: 1 + 2 * 0.5 per metre
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_NEAR(planner.at(0.125, 0.125), 4.0 + 6.0 * 2.0, 1e-9);
 }
 
@@ -77,7 +80,7 @@ TEST(CostToGo, WayLeadsRoundAWallThroughItsGap) {
   f.fill(5, -25, 5.5, 25, kCostLethal);  // a wall across the window ...
   f.fill(5, 10, 5.5, 12, 0);             // ... with a 2 m gap at y = 10 to 12
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   const double straight = 10.0, detour = 2 * std::hypot(5.0, 10.0);
   EXPECT_GT(planner.at(0.125, 0.125), detour * 0.95);
   EXPECT_LT(planner.at(0.125, 0.125), detour * 1.1);
@@ -105,25 +108,50 @@ TEST(CostToGo, GroundLethalForRoughnessOrSlopeAloneCostsTheMostAndIsCrossed) {
     }
   }
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   // Two cells at 1 + 2 per metre instead of 1: 10 m + 2 x 0.25 x 2.
   EXPECT_NEAR(planner.at(0.125, 0.125), 11.0, 1e-9);
+}
+
+// A step across the way 15 m out, two cells thick: beyond trusted_m (10 m) of the robot
+// the mid range's lethal cells only cost the most, unless the long range sees a wall there.
+TEST(CostToGo, FarLethalCellsBlockOnlyWhereTheLongRangeSeesAWall) {
+  Field f;
+  f.fill(15, -25, 15.5, 25, kCostLethal);
+  CostToGoConfig c = config();
+  c.trusted_m = 10;
+  CostToGo planner(c, kSide, kRes);
+  planner.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 0.125, 0.125);
+  // 20 m, two cells of them at 1 + 2 per metre.
+  EXPECT_NEAR(planner.at(0.125, 0.125), 21.0, 1e-9);
+
+  // With the wall seen, the step blocks as if it were near: the way leads out through the
+  // window's edge and round.
+  for (auto iy = f.walls.lattice(-25.0); iy < f.walls.lattice(25.0); ++iy) {
+    f.walls.at({15, iy}) = CellCost{kCostLethal, kReasonStep};
+  }
+  planner.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 0.125, 0.125);
+  CostToGo trusting(config(), kSide, kRes);
+  trusting.plan(f.grid, Field{}.walls, nullptr, 20.125, 0.125, 0.125, 0.125);
+  EXPECT_DOUBLE_EQ(planner.at(0.125, 0.125), trusting.at(0.125, 0.125));
+  EXPECT_GT(planner.at(0.125, 0.125), 40.0);
 }
 
 TEST(CostToGo, GoalBeyondTheWindowIsReachedThroughItsEdge) {
   Field f;
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 100.0, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 100.0, 0.125, 0.125, 0.125);
   EXPECT_FALSE(planner.goal_in_window());
   // To the edge cell's centre at x = 24.875 on seen ground, then 75.125 m at the unknown rate.
   EXPECT_NEAR(planner.at(0.125, 0.125), 24.75 + 1.5 * 75.125, 0.01);
 }
 
 TEST(CostToGo, UnseenGroundCostsTheUnknownRate) {
+  const Field f;
   CostToGo::CostGrid unknown{{kSide, kSide}, kRes, {}};
   unknown.centre_on({0.0, 0.0});
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(unknown, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(unknown, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_NEAR(planner.at(0.125, 0.125), 1.5 * 10.0, 1e-9);
 }
 
@@ -131,7 +159,7 @@ TEST(CostToGo, RobotOnALethalCellStillHasAWay) {
   Field f;
   f.fill(-0.5, -0.5, 0.5, 0.5, kCostLethal);  // the coarse layer calls the robot's own place lethal
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_TRUE(std::isfinite(planner.at(0.125, 0.125)));
 }
 
@@ -140,7 +168,7 @@ TEST(CostToGo, WalledInGoalIsApproachedFromBeyondTheWindow) {
   f.fill(8, -2, 12, 2, kCostLethal);
   f.fill(9, -1, 11, 1, 0);  // a pocket round the goal, walled in within the window
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   // Nothing inside the window leads there; what lies beyond it is unknown: out through the
   // east edge (x = 24.875, the nearest to the goal), round the pocket's wall on the way,
   // and back to the goal at the unknown rate.
@@ -154,7 +182,7 @@ TEST(CostToGo, WalledInRobotHasNoWay) {
   f.fill(-3, -3, 3, 3, kCostLethal);
   f.fill(-2, -2, 2, 2, 0);  // the robot's pocket, beyond the free radius
   CostToGo planner(config(), kSide, kRes);
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_EQ(planner.at(0.125, 0.125), std::numeric_limits<double>::infinity());
   std::array<Pose2D, 8> path{};
   EXPECT_EQ(planner.path(0.125, 0.125, path), 0u);
@@ -165,8 +193,8 @@ TEST(CostToGo, StopsOnceTheRobotsSurroundingsAreSettled) {
   CostToGoConfig c = config();
   c.reach_m = 5;
   CostToGo near(c, kSide, kRes), whole(config(), kSide, kRes);
-  near.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
-  whole.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
+  near.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
+  whole.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
   EXPECT_LT(near.cells_settled(), whole.cells_settled());
   EXPECT_EQ(whole.cells_settled(), kSide * kSide);
   // What the local planner reads is the same.
@@ -181,8 +209,8 @@ TEST(CostToGo, PlanningAllocatesNothing) {
   CostToGo planner(config(), kSide, kRes);
   const std::uint64_t before = talus::rt::allocation_counter::count();
   talus::rt::allocation_counter::arm();
-  planner.plan(f.grid, 10.125, 0.125, 0.125, 0.125);
-  planner.plan(f.grid, 100.0, 40.0, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
+  planner.plan(f.grid, f.walls, nullptr, 100.0, 40.0, 0.125, 0.125);
   talus::rt::allocation_counter::disarm();
   EXPECT_EQ(talus::rt::allocation_counter::count(), before);
 }

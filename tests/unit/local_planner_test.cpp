@@ -47,6 +47,7 @@ void fill(Costmap& c, double x0, double y0, double x1, double y1, std::uint8_t c
 // lethal rectangle [x0, x1) x [y0, y1) where given.
 struct ToGo {
   CostToGo::CostGrid grid{{200, 200}, 0.25, {}};
+  CostToGo::WallGrid walls{{1, 1}, 1.0, {}};  // the long range saw nothing
   CostToGo planner{CostToGoConfig{}, 200, 0.25};
   ToGo(double gx, double gy, double x0 = 0, double y0 = 0, double x1 = 0, double y1 = 0) {
     grid.centre_on({0.0, 0.0});
@@ -56,7 +57,7 @@ struct ToGo {
         grid.at({ix, iy}).fill(wall ? CellCost{kCostLethal, kReasonStep} : CellCost{0, 0});
       }
     }
-    planner.plan(grid, gx, gy, 0.0, 0.0);
+    planner.plan(grid, walls, nullptr, gx, gy, 0.0, 0.0);
   }
 };
 
@@ -166,6 +167,41 @@ TEST(LocalPlanner, UnderWayUnseenGroundNeedsTheMidRangesMemory) {
   EXPECT_EQ(p.planner.select(blind, forgotten.grid, to_go.planner, {1.0, 0, 0}).status, LocalPlanStatus::kNothingSafe);
 }
 
+// A pole the short range saw 1.5 m ahead, then lost (it dropped into the lidar's blind
+// radius, the ring forgot it) while the mid range, blind to something that thin, calls the
+// place ground: the planner remembers the pole until it sees the place free.
+TEST(LocalPlanner, RemembersAnObstacleTheShortRangeNoLongerSees) {
+  Planner p;
+  const ToGo to_go(8.125, 0.125);
+  const auto crosses_the_pole = [&](const LocalPlan& plan) {
+    for (double t = 0; t <= p.library.duration_s(plan.first, plan.continuation); t += 0.02) {
+      const Pose2D q = compose(plan.origin, p.library.pose_at(plan.first, plan.continuation, t));
+      if (q.x_m >= 1.25 && q.x_m < 2.15 && q.y_m >= -0.55 && q.y_m < 0.75) return true;
+    }
+    return false;
+  };
+  // Far from the start, so that the start's blind radius does not cover the pole.
+  p.planner.select(costmap(0, {-20.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {1.0, 0, 0});
+  Costmap seen = costmap(0, kOnACentre);
+  fill(seen, 1.2, -0.6, 2.2, 0.8, kCostLethal);  // the pole, in configuration space
+  const LocalPlan round = p.planner.select(seen, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(round.status, LocalPlanStatus::kMoving);
+  EXPECT_FALSE(crosses_the_pole(round));
+
+  Costmap lost = costmap(0, kOnACentre);
+  fill(lost, 1.2, -0.6, 2.2, 0.8, kCostUnknown);
+  const LocalPlan remembered = p.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(remembered.status, LocalPlanStatus::kMoving);
+  EXPECT_FALSE(crosses_the_pole(remembered));
+
+  // Seen free again: forgotten, and driven straight through.
+  const LocalPlan free = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, 0});
+  p.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0});
+  EXPECT_TRUE(crosses_the_pole(free));
+  const LocalPlan after = p.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0});
+  EXPECT_TRUE(crosses_the_pole(after));
+}
+
 TEST(LocalPlanner, KeepsOffTheRimOfGroundItShouldHaveSeen) {
   Planner p;
   const ToGo to_go(8.125, 3.125);  // ahead and to the left
@@ -220,7 +256,7 @@ TEST(LocalPlanner, NoWayToTheGoalIsNoRoute) {
       if (!pocket) to_go.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonStep});
     }
   }
-  to_go.planner.plan(to_go.grid, 8, 0, 0, 0);
+  to_go.planner.plan(to_go.grid, to_go.walls, nullptr, 8, 0, 0, 0);
   const LocalPlan plan = p.planner.select(costmap(0), to_go.grid, to_go.planner, {0.5, 0, 0});
   EXPECT_EQ(plan.status, LocalPlanStatus::kNoRoute);
   EXPECT_EQ(plan.twist, Twist2D{});

@@ -1,6 +1,6 @@
 // The planned drive closed loop (talus sim --drive planned): the planners find the gap in
-// a wall they can pass and stop before one they cannot, and every run replays bit for
-// bit without allocating after start-up.
+// a wall they can pass and stop before one they cannot, get out of three of the classic
+// traps, and every run replays bit for bit without allocating after start-up.
 #include <gtest/gtest.h>
 
 #include "../support/sim_run.hpp"
@@ -29,6 +29,26 @@ TEST(PlannedDrive, StopsBeforeAWallAcrossTheWayAndOffTheWorldsEdge) {
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
+
+// The traps where local planners are known to fail, for the Husky: each world's goal
+// reached with no critical failure, within its time limit.
+class Trap : public testing::TestWithParam<const char*> {};
+
+TEST_P(Trap, HuskyReachesTheGoal) {
+  const std::string world = GetParam();
+  const std::string dir = fresh_dir("planned-trap-" + world);
+  ASSERT_EQ(record_sim(dir, test_world(world), "husky", 0, std::nullopt, true, "", "planned"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
+  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
+}
+
+// goal_behind: the goal behind the robot in a 3 m corridor; v_dead_end: a V-shaped dead
+// end on the straight line to the goal; cliff_beside: a 3 m drop 1.2 m from the goal.
+INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside"),
+                         [](const auto& world) { return std::string(world.param); });
 
 class EveryRobot : public testing::TestWithParam<const char*> {};
 
