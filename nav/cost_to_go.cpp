@@ -15,7 +15,7 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
     : config_(config),
       side_(cells_per_side),
       resolution_m_(resolution_m),
-      step_(cells_per_side * cells_per_side),
+      step_(cells_per_side * cells_per_side * kAxes),
       distance_(cells_per_side * cells_per_side, kInfinite),
       next_(cells_per_side * cells_per_side),
       previous_(cells_per_side * cells_per_side) {
@@ -24,6 +24,11 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
   const double steepest = std::max(1 + config.cost_weight, config.unknown_factor) * kUnitsPerCell;
   const double spread = config.unknown_factor * kUnitsPerCell * std::numbers::sqrt2 * static_cast<double>(side_);
   buckets_.assign(static_cast<std::size_t>(spread + 2 * steepest) + 2, kNone);
+}
+
+bool CostToGo::blocked(std::uint32_t cell) const noexcept {
+  const std::uint16_t* steps = &step_[static_cast<std::size_t>(cell) * kAxes];
+  return std::all_of(steps, steps + kAxes, [](std::uint16_t step) { return step == 0; });
 }
 
 std::uint32_t CostToGo::cell_at(double x_m, double y_m) const noexcept {
@@ -59,6 +64,10 @@ std::uint16_t CostToGo::traversable_step(std::uint8_t cost) const noexcept {
 void CostToGo::overlay(const NearView& near) noexcept {
   const Costmap& map = near.costmap;
   const double c = std::cos(map.pose.yaw_rad), s = std::sin(map.pose.yaw_rad);
+  // A heading of the costmap is this many 45° steps round in the odometry frame.
+  const auto turn = static_cast<std::size_t>(
+      (std::lround(map.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) + static_cast<long>(kHeadings)) %
+      static_cast<long>(kHeadings));
   const double half = 0.5 * near.resolution_m * static_cast<double>(near.cells_per_side);
   const double inside = half - resolution_m_;  // a mid cell's samples all fall in the costmap
   const auto span = static_cast<std::int64_t>(std::ceil(half / resolution_m_)) + 1;
@@ -74,8 +83,8 @@ void CostToGo::overlay(const NearView& near) noexcept {
       // The fine cells under a 3 x 3 pattern across the mid cell, at every heading: the
       // best of them is the way through it (a gap the coarse footprint closes), and the
       // cell is blocked only where every one the short range saw is lethal.
-      std::uint8_t best = kCostUnknown;
-      bool seen = false;
+      std::array<std::uint8_t, kAxes> best;
+      best.fill(kCostUnknown);
       for (int j = -1; j <= 1; ++j) {
         for (int i = -1; i <= 1; ++i) {
           const double ox = rx + (c * i + s * j) * resolution_m_ / 3, oy = ry + (c * j - s * i) * resolution_m_ / 3;
@@ -83,15 +92,18 @@ void CostToGo::overlay(const NearView& near) noexcept {
           const auto fy = static_cast<std::size_t>((oy + half) / near.resolution_m);
           const CellCost* headings = &map.cells[(fy * near.cells_per_side + fx) * kHeadings];
           for (std::size_t h = 0; h < kHeadings; ++h) {
-            if (headings[h].cost == kCostUnknown) continue;
-            seen = true;
-            best = std::min(best, headings[h].cost);
+            // The costmap's heading h is the odometry frame's h + turn; lethal (254) is
+            // below unknown (255), so the least is the best seen.
+            std::uint8_t& b = best[(h + turn) % kAxes];
+            b = std::min(b, headings[h].cost);
           }
         }
       }
-      if (!seen) continue;
-      std::uint16_t& step = step_[static_cast<std::size_t>(v * side + u)];
-      step = best <= kCostMaxTraversable ? traversable_step(best) : 0;
+      for (std::size_t axis = 0; axis < kAxes; ++axis) {
+        if (best[axis] == kCostUnknown) continue;
+        step_[static_cast<std::size_t>(v * side + u) * kAxes + axis] =
+            best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};
+      }
     }
   }
 }
@@ -111,22 +123,30 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
   for (std::size_t v = 0; v < side_; ++v) {
     for (std::size_t u = 0; u < side_; ++u) {
       const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
-      const CellCost c = worst_of(headings);
-      std::uint16_t& step = step_[v * side_ + u];
-      if (c.cost == kCostLethal) {
-        const bool trusted = within(u, v);
-        bool blocks = trusted && (c.reasons & ~(kReasonRoughness | kReasonSlope)) != 0;  // see the header
-        if (!trusted) {
-          const double x = (static_cast<double>(origin_[0] + static_cast<std::int64_t>(u)) + 0.5) * resolution_m_;
-          const double y = (static_cast<double>(origin_[1] + static_cast<std::int64_t>(v)) + 0.5) * resolution_m_;
-          blocks = walls.get({walls.lattice(x), walls.lattice(y)}).cost == kCostLethal;
+      const bool trusted = within(u, v);
+      bool far_wall_known = false, far_wall = false;
+      for (std::size_t axis = 0; axis < kAxes; ++axis) {
+        // A heading and its reverse settle alike; the worse of the two, to be sure.
+        const CellCost c = worst_of(std::array{headings[axis], headings[axis + kAxes]});
+        std::uint16_t& step = step_[(v * side_ + u) * kAxes + axis];
+        if (c.cost == kCostLethal) {
+          bool blocks = trusted && (c.reasons & ~(kReasonRoughness | kReasonSlope)) != 0;  // see the header
+          if (!trusted) {
+            if (!far_wall_known) {
+              const double x = (static_cast<double>(origin_[0] + static_cast<std::int64_t>(u)) + 0.5) * resolution_m_;
+              const double y = (static_cast<double>(origin_[1] + static_cast<std::int64_t>(v)) + 0.5) * resolution_m_;
+              far_wall = walls.get({walls.lattice(x), walls.lattice(y)}).cost == kCostLethal;
+              far_wall_known = true;
+            }
+            blocks = far_wall;
+          }
+          step = blocks ? 0 : hardest;
+        } else if (c.cost == kCostUnknown) {
+          // A rim, a hole or a shadow near the robot: the local planner will not enter it.
+          step = (c.reasons & kReasonNegative) != 0 && trusted ? 0 : unknown;
+        } else {
+          step = traversable_step(c.cost);
         }
-        step = blocks ? 0 : hardest;
-      } else if (c.cost == kCostUnknown) {
-        // A rim, a hole or a shadow near the robot: the local planner will not enter it.
-        step = (c.reasons & kReasonNegative) != 0 && within(u, v) ? 0 : unknown;
-      } else {
-        step = traversable_step(c.cost);
       }
     }
   }
@@ -138,8 +158,11 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
     const auto last = static_cast<std::int64_t>(side_) - 1;
     for (std::int64_t v = std::max<std::int64_t>(0, rv - reach); v <= std::min(last, rv + reach); ++v) {
       for (std::int64_t u = std::max<std::int64_t>(0, ru - reach); u <= std::min(last, ru + reach); ++u) {
-        std::uint16_t& step = step_[static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u)];
-        if (step == 0 && (u - ru) * (u - ru) + (v - rv) * (v - rv) <= reach * reach) step = hardest;
+        if ((u - ru) * (u - ru) + (v - rv) * (v - rv) > reach * reach) continue;
+        for (std::size_t axis = 0; axis < kAxes; ++axis) {
+          std::uint16_t& step = step_[(static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u)) * kAxes + axis];
+          if (step == 0) step = hardest;
+        }
       }
     }
   }
@@ -161,7 +184,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
     for (std::size_t u = 0; u < side_; ++u) {
       if (u != 0 && v != 0 && u != side_ - 1 && v != side_ - 1) continue;
       const auto cell = static_cast<std::uint32_t>(v * side_ + u);
-      if (step_[cell] == 0 || cell == goal) continue;
+      if (blocked(cell) || cell == goal) continue;
       const double x = (static_cast<double>(origin_[0]) + static_cast<double>(u) + 0.5) * resolution_m_;
       const double y = (static_cast<double>(origin_[1]) + static_cast<double>(v) + 0.5) * resolution_m_;
       const double cells_on = std::hypot(goal_x_m - x, goal_y_m - y) / resolution_m_;
@@ -195,11 +218,16 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       for (std::int64_t du = -1; du <= 1; ++du) {
         if ((du == 0 && dv == 0) || u + du < 0 || v + dv < 0 || u + du >= side || v + dv >= side) continue;
         const auto n = static_cast<std::uint32_t>((v + dv) * side + u + du);
-        if (step_[n] == 0) continue;
-        std::uint32_t cost = step_[n];
+        // The robot crosses n along the move, at the move's heading (either way round).
+        const std::size_t axis = dv == 0 ? 0 : du == 0 ? 2 : du == dv ? 1 : 3;
+        std::uint32_t cost = step_[n * kAxes + axis];
+        if (cost == 0) continue;
         if (du != 0 && dv != 0) {
           // No cutting a blocked corner.
-          if (step_[static_cast<std::size_t>(v * side + u + du)] == 0 || step_[static_cast<std::size_t>((v + dv) * side + u)] == 0) continue;
+          if (step_[static_cast<std::size_t>(v * side + u + du) * kAxes + axis] == 0 ||
+              step_[static_cast<std::size_t>((v + dv) * side + u) * kAxes + axis] == 0) {
+            continue;
+          }
           cost = diagonal(cost);
         }
         const std::uint32_t d = current + cost;

@@ -5,11 +5,13 @@
 // The local planner reads that field at its primitives' ends, as progress; the path down
 // its gradient from the robot is the plan, for pictures and for whoever wants one.
 //
-// What a cell costs to cross, per metre: a lethal one (at its worst heading) cannot be
-// entered — unless roughness or slope alone made it lethal, which at this layer's coarse
-// cells and registered scans is as often the registration's noise as the ground's (the
-// mine's rough floor reads so in bands across the tunnel), so it costs the most a
-// traversable one does and the short range decides. Farther than trusted_m from the robot
+// What a cell costs to cross, per metre, at the heading of the move — the search's eight
+// moves are the layers' eight headings, so a gap the robot fits through lengthwise stays
+// open where the worst heading would close it: a lethal one cannot be entered — unless
+// roughness or slope alone made it lethal, which at this layer's coarse cells and
+// registered scans is as often the registration's noise as the ground's (the mine's
+// rough floor reads so in bands across the tunnel), so it costs the most a traversable
+// one does and the short range decides. Farther than trusted_m from the robot
 // the layer sees the ground at grazing angles, and its steps and negatives there are as
 // often a crest's shadow or the foot of a slope as a hole (the mine's 12° ramp down from a
 // landing reads as a maze of them): there only the long range's walls block, and any other
@@ -22,9 +24,9 @@
 // the coarse footprint closes stays open, and blocked where all it saw there is lethal.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only
-// way to a goal beyond the window, and the way round a tunnel that turns outside it. The cells within
-// free_radius_m of the robot are never lethal to it: the robot is there already, and
-// the short range, not this coarse layer, says whether it may move.
+// way to a goal beyond the window, and the way round a tunnel that turns outside it. The
+// cells within free_radius_m of the robot are never lethal to it: the robot is there
+// already, and the short range, not this coarse layer, says whether it may move.
 //
 // The search stops once it has settled the robot's cell and every cell the local planner
 // could reach from it (reach_m); what lies farther keeps an upper bound, which is all the
@@ -102,7 +104,15 @@ class CostToGo {
   std::size_t side_;
   double resolution_m_;
   CostGrid::Index origin_{};
-  std::vector<std::uint16_t> step_;      // per cell: the cost of entering it straight; 0: blocked
+  // A heading and its reverse: the 8-connected moves' four directions.
+  static constexpr std::size_t kAxes = kHeadings / 2;
+
+  // Blocked whichever way it is entered.
+  bool blocked(std::uint32_t cell) const noexcept;
+
+  // Per cell and axis: the cost of crossing it straight along that axis (the footprint at
+  // that heading); 0: blocked.
+  std::vector<std::uint16_t> step_;
   std::vector<std::uint32_t> distance_;  // per cell, in cost units
   std::vector<std::uint32_t> next_, previous_;  // the bucket lists
   std::vector<std::uint32_t> buckets_;

@@ -14,13 +14,23 @@ void allow_sections(const ConfigReader& r) {
                               "mid_range_planner", "tracking"});
 }
 
-// What every layer's settling takes from the robot.
+// How far a lidar's housing reaches above its optical centre (a VLP-16 is 72 mm tall).
+constexpr double kLidarHousingAboveCentreM = 0.04;
+
+// What every layer's settling takes from the robot. The body reaches up to the top of the
+// highest lidar, not only the chassis: the robot is that tall, and a pole close beside
+// the lidar shows only above the chassis (no beam reaches down to its foot there), so a
+// body of the chassis alone would call the pole's cells free.
 nav::SettlingConfig robot_settling(const RobotConfig& robot) {
   nav::SettlingConfig c;
   c.length_m = robot.length_m;
   c.width_m = robot.width_m;
   c.clearance_m = robot.ground_clearance_m;
-  c.body_height_m = robot.height_m;
+  double top_m = robot.ground_clearance_m + robot.height_m;
+  for (const LidarMount& lidar : robot.lidars) {
+    top_m = std::max(top_m, lidar.base_from_sensor.to_pose().z_m + kLidarHousingAboveCentreM);
+  }
+  c.body_height_m = top_m - robot.ground_clearance_m;
   c.max_tilt_rad = robot.max_tilt_rad;
   c.max_step_m = robot.max_step_m;
   c.stair_mode = robot.stair_mode;

@@ -113,6 +113,35 @@ TEST(CostToGo, GroundLethalForRoughnessOrSlopeAloneCostsTheMostAndIsCrossed) {
   EXPECT_NEAR(planner.at(0.125, 0.125), 11.0, 1e-9);
 }
 
+// A wall across the way with a gap the robot fits through only lengthwise: its cells are
+// free at headings 0 and 4 (along x) and lethal at the others. A move costs a cell at its
+// own heading, so the way leads straight through.
+TEST(CostToGo, AGapPassableOnlyLengthwiseIsCrossedLengthwise) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, kCostLethal);
+  for (auto iy = f.grid.lattice(-0.25); iy < f.grid.lattice(0.25); ++iy) {
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) {
+      auto& cell = f.grid.at({ix, iy});
+      cell[0] = cell[4] = CellCost{0, 0};
+    }
+  }
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_NEAR(planner.at(0.125, 0.125), 10.0, 1e-9);
+
+  // Free only along y, the same cells do not let the robot through along x: the way
+  // leads out of the window and round.
+  for (auto iy = f.grid.lattice(-0.25); iy < f.grid.lattice(0.25); ++iy) {
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) {
+      auto& cell = f.grid.at({ix, iy});
+      cell.fill(CellCost{kCostLethal, kReasonStep});
+      cell[2] = cell[6] = CellCost{0, 0};
+    }
+  }
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_GT(planner.at(0.125, 0.125), 40.0);
+}
+
 // A step across the way 15 m out, two cells thick: beyond trusted_m (10 m) of the robot
 // the mid range's lethal cells only cost the most, unless the long range sees a wall there.
 TEST(CostToGo, FarLethalCellsBlockOnlyWhereTheLongRangeSeesAWall) {

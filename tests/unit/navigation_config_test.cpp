@@ -1,5 +1,6 @@
-// config/navigation.yaml with the Husky: each layer's configuration as derived (the
-// mid-range clearance raised to the noise floor with the body's top kept, even grids),
+// config/navigation.yaml with the Husky: each layer's configuration as derived (the body
+// up to the lidar's top, the mid-range clearance raised to the noise floor with the
+// body's top kept, even grids),
 // and a bad value stopping start-up with file, line and key.
 #include "platform/config/navigation_config.hpp"
 
@@ -23,6 +24,10 @@ TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
   const nav::ShortRangeConfig short_range = parse_short_range_config(text, kFile, robot);
   EXPECT_EQ(short_range.settling.cells_per_side, 200u);
   EXPECT_DOUBLE_EQ(short_range.settling.clearance_m, robot.ground_clearance_m);
+  // The body reaches up to the lidar's housing (its optical centre + 4 cm), above the chassis.
+  const double lidar_m = robot.lidars.at(0).base_from_sensor.to_pose().z_m;
+  ASSERT_GT(lidar_m + 0.04, robot.ground_clearance_m + robot.height_m);
+  EXPECT_NEAR(short_range.settling.clearance_m + short_range.settling.body_height_m, lidar_m + 0.04, 1e-12);
   EXPECT_EQ(short_range.settling.support_parts, 2u);  // quarters
   EXPECT_DOUBLE_EQ(short_range.segmentation.max_slope, 0.30);
 
