@@ -253,9 +253,23 @@ double CostToGo::at(double x_m, double y_m) const noexcept {
   const std::uint32_t corners[4] = {value(u0, v0), value(u0 + 1, v0), value(u0, v0 + 1), value(u0 + 1, v0 + 1)};
   const double to_metres = resolution_m_ / kUnitsPerCell;
   if (std::find(std::begin(corners), std::end(corners), kInfinite) != std::end(corners)) {
-    // Near a wall or the window's edge: the nearest cell alone.
-    const std::uint32_t nearest = value(std::round(fx), std::round(fy));
-    return nearest == kInfinite ? std::numeric_limits<double>::infinity() : nearest * to_metres;
+    // Near a wall or the window's edge: the nearest cell alone — or, where the search did
+    // not reach it, the best the search reached within kNearbyCells, plus the way there
+    // at the unknown rate. A primitive the short range has just found safe may end where
+    // the coarse layer calls the ground blocked (a gap narrower than its cells); the way
+    // on from there is through the cells beside it.
+    const double nu = std::round(fx), nv = std::round(fy);
+    const std::uint32_t nearest = value(nu, nv);
+    if (nearest != kInfinite) return nearest * to_metres;
+    double best = std::numeric_limits<double>::infinity();
+    for (int dv = -kNearbyCells; dv <= kNearbyCells; ++dv) {
+      for (int du = -kNearbyCells; du <= kNearbyCells; ++du) {
+        const std::uint32_t d = value(nu + du, nv + dv);
+        if (d == kInfinite) continue;
+        best = std::min(best, d * to_metres + config_.unknown_factor * resolution_m_ * std::hypot(du, dv));
+      }
+    }
+    return best;
   }
   const double bottom = (1 - tu) * corners[0] + tu * corners[1], top = (1 - tu) * corners[2] + tu * corners[3];
   return ((1 - tv) * bottom + tv * top) * to_metres;

@@ -76,8 +76,9 @@ class CostToGo {
   void plan(const CostGrid& costs, const WallGrid& walls, const NearView* near, double goal_x_m, double goal_y_m,
             double robot_x_m, double robot_y_m) noexcept;
 
-  // The cost to go in metres of easy ground, bilinear between cell centres; +infinity
-  // where no way leads or outside the window.
+  // The cost to go in metres of easy ground, bilinear between cell centres; in a cell no
+  // way leads to, from the best cell within two that one does; +infinity where none does
+  // or outside the window.
   double at(double x_m, double y_m) const noexcept;
   // The plan: from (x_m, y_m) down the gradient, a point a cell, until the goal or the
   // window's edge, at most out.size() points. Returns how many.
@@ -90,6 +91,7 @@ class CostToGo {
   static constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   static constexpr double kUnitsPerCell = 100;  // integer cost of one cell's straight step on easy ground
+  static constexpr int kNearbyCells = 2;         // at() looks this far for a cell the search reached
 
   // Where the short range has seen a cell, its verdict replaces the mid range's.
   void overlay(const NearView& near) noexcept;

@@ -12,6 +12,10 @@ namespace {
 // Chamfer steps in half cells: 2 straight, 3 diagonal (within 6 % of Euclid).
 constexpr unsigned kStraight = 2, kDiagonal = 3;
 
+// What the short range sees this many sweeps' reach around the robot is remembered: the
+// places the robot reaches next were seen from about that far.
+constexpr double kRememberReaches = 2.0;
+
 // remembered_'s values.
 constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2;
 
@@ -94,12 +98,14 @@ const char* to_string(LocalPlanStatus status) noexcept {
 LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config)
     : library_(library),
       config_(config),
-      obstacles_({library.config().cells_per_side + 16, library.config().cells_per_side + 16},
+      // Wide enough for the costmap's corners at any yaw (half a side times √2, and a cell).
+      last_seen_({library.config().cells_per_side * 3 / 2 + 2, library.config().cells_per_side * 3 / 2 + 2},
                  library.config().resolution_m, 0) {
   const std::size_t side = library.config().cells_per_side;
   clearance_.assign(side * side, 0);
   rim_.assign(side * side, 0);
   reach_.assign(side * side, 0);
+  remembers_.assign(side * side, 0);
   // The farthest a sweep's entry can lie: the longest primitive and a cell.
   double reach_m = 0;
   for (std::size_t f = 0; f < library.first_motions(); ++f) {
@@ -112,6 +118,7 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
     for (std::size_t x = 0; x < side; ++x) {
       const double cx = (static_cast<double>(x) + 0.5) * res - half, cy = (static_cast<double>(y) + 0.5) * res - half;
       reach_[y * side + x] = std::hypot(cx, cy) <= reach_m ? 1 : 0;
+      remembers_[y * side + x] = std::hypot(cx, cy) <= kRememberReaches * reach_m ? 1 : 0;
     }
   }
 }
@@ -129,7 +136,7 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       (std::lround(costmap.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) +
        static_cast<long>(kHeadings)) %
       static_cast<long>(kHeadings));
-  obstacles_.centre_on({costmap.pose.x_m, costmap.pose.y_m});
+  last_seen_.centre_on({costmap.pose.x_m, costmap.pose.y_m});
   for (std::size_t cell = 0; cell < side * side; ++cell) {
     const CellCost* headings = &costmap.cells[cell * kHeadings];
     bool lethal = false, unseen = true, partly_unseen = false;
@@ -141,18 +148,18 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
     std::uint8_t* remembered = &remembered_[cell * kHeadings];
     std::fill_n(remembered, kHeadings, kForgotten);
     bool any_remembered = false;
-    if (reach_[cell] != 0) {
+    if (remembers_[cell] != 0) {
       const double x = (static_cast<double>(cell % side) + 0.5) * res - half;
       const double y = (static_cast<double>(cell / side) + 0.5) * res - half;
       const double ox = costmap.pose.x_m + c * x - s * y, oy = costmap.pose.y_m + s * x + c * y;
       // What the short range sees now goes into its memory; what it does not, comes out.
-      std::uint8_t& obstacle = obstacles_.at({obstacles_.lattice(ox), obstacles_.lattice(oy)});
+      std::uint16_t& last = last_seen_.at({last_seen_.lattice(ox), last_seen_.lattice(oy)});
       for (std::size_t h = 0; h < kHeadings; ++h) {
-        const auto bit = static_cast<std::uint8_t>(1u << ((h + turn) % kHeadings));
-        if (headings[h].cost == kCostLethal) obstacle = static_cast<std::uint8_t>(obstacle | bit);
-        else if (headings[h].cost != kCostUnknown) obstacle = static_cast<std::uint8_t>(obstacle & ~bit);
+        const unsigned lethal_bit = 1u << ((h + turn) % kHeadings), free_bit = lethal_bit << kHeadings;
+        if (headings[h].cost == kCostLethal) last = static_cast<std::uint16_t>((last | lethal_bit) & ~free_bit);
+        else if (headings[h].cost != kCostUnknown) last = static_cast<std::uint16_t>((last | free_bit) & ~lethal_bit);
       }
-      if (partly_unseen) {
+      if (partly_unseen && reach_[cell] != 0) {
         // Where the mid range, which keeps what the robot saw coming, has ground for the
         // footprint at that heading (its headings are the odometry frame's).
         const auto& seen = mid_range.get({mid_range.lattice(ox), mid_range.lattice(oy)});
@@ -165,10 +172,11 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
           // one heading and enough at the next: the ground was seen all the same.
           const bool beside = seen[(at + 1) % kHeadings].cost <= kCostMaxTraversable &&
                               seen[(at + kHeadings - 1) % kHeadings].cost <= kCostMaxTraversable;
-          if ((obstacle >> at) & 1u) {
+          if ((last >> at) & 1u) {
             remembered[h] = kObstacle;
             lethal = true;
-          } else if (then <= kCostMaxTraversable || (then == kCostUnknown && (beside || start_area))) {
+          } else if ((last >> (at + kHeadings)) & 1u || then <= kCostMaxTraversable ||
+                     (then == kCostUnknown && (beside || start_area))) {
             remembered[h] = kGround;
           }
           any_remembered = any_remembered || remembered[h] != kForgotten;

@@ -6,21 +6,23 @@
 //
 // A primitive is safe when no entry of its sweep is lethal. What the short range has not
 // seen is judged so:
-//   - unseen but remembered — the mid-range layer (the last scans registered, and what it
-//     saw before) has traversable ground there at that heading or at both neighbouring
-//     ones, or it lies within unknown_free_radius_m of where the robot started (ground the
-//     lidar could not see from there, which the robot was set down on) — costs what the
-//     risk posture says, unknown_cost (254: never enter one). The short range's ring is a
-//     second long, too short to remember the ground just ahead at walking speed, and a
-//     single scan leaves gaps between its rings;
+//   - unseen but remembered — the short range last saw it traversable, or the mid-range
+//     layer (the last scans registered, and what it saw before) has traversable ground
+//     there at that heading or at both neighbouring ones, or it lies within
+//     unknown_free_radius_m of where the robot started (ground the lidar could not see
+//     from there, which the robot was set down on) — costs what the risk posture says,
+//     unknown_cost (254: never enter one). The short range's ring is a second long, too
+//     short to remember the ground just ahead at walking speed, and a single scan leaves
+//     gaps between its rings;
 //   - unseen and not remembered — no return where the lidar looked: a drop, a hole, a
 //     shadow — is lethal, and so is every entry within rim_margin_m of such a cell: a
 //     footprint barely overhanging a drop still finds ground under each of its parts, so
 //     the costmap calls the last cells before the edge traversable;
 //   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
 //     not see the near side of a wall beside it;
-//   - unseen where the short range last saw it lethal is lethal: the planner remembers what
-//     it saw in the odometry frame, and forgets an obstacle only on seeing the place free.
+//   - unseen where the short range last saw it lethal is lethal, and where it last saw it
+//     traversable is remembered ground: the planner keeps what the short range saw last,
+//     entry by entry in the odometry frame, as long as the place is within reach.
 // The settling's negative reason on an unknown cell (ground around the footprint, none
 // under part of it) is not trusted on its own: between a single scan's rings it looks the
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
@@ -100,13 +102,16 @@ class LocalPlanner {
   std::vector<std::uint8_t> clearance_;  // per cell, chamfer distance to a lethal one, in half cells
   std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
   std::vector<std::uint8_t> reach_;  // per cell: within a sweep's reach
-  // Per entry, when unseen now: kForgotten, kGround (the mid range saw ground there) or
-  // kObstacle (the short range saw it lethal, and not free since).
+  std::vector<std::uint8_t> remembers_;  // per cell: within the memory's reach
+  // Per entry, when unseen now: kForgotten, kGround (the short range last saw it
+  // traversable, or the mid range saw ground there) or kObstacle (the short range last saw
+  // it lethal).
   std::vector<std::uint8_t> remembered_;
   // What the short range last saw in the odometry frame, at its resolution: per cell, bit
-  // h set where heading h (the odometry frame's) was lethal. The ring forgets in a second
-  // what a robot passes in several: a pole that drops into the lidars' blind radius.
-  RollingGrid<std::uint8_t, 2> obstacles_;
+  // h set where heading h (the odometry frame's) was lethal, bit 8 + h where it was
+  // traversable. The ring forgets in a second what a robot passes in several: a pole, or
+  // the ground between poles, that drops into the lidars' blind radius.
+  RollingGrid<std::uint16_t, 2> last_seen_;
   Pose2D start_;  // the first costmap's pose (prepare() takes it)
   bool has_start_ = false;
 };

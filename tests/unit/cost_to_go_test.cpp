@@ -142,6 +142,32 @@ TEST(CostToGo, AGapPassableOnlyLengthwiseIsCrossedLengthwise) {
   EXPECT_GT(planner.at(0.125, 0.125), 40.0);
 }
 
+// A primitive the short range found safe may end in a cell the coarse layer blocks: the
+// cost to go there is the best reached cell within two, plus the way to it at the
+// unknown rate; deeper inside, none.
+TEST(CostToGo, ABlockedCellReadsFromTheReachedCellsBesideIt) {
+  Field f;
+  f.fill(5, -5, 7, 5, kCostLethal);  // a block 2 m thick, 10 m wide: the way leads round
+  CostToGo planner(config(), kSide, kRes);
+  planner.plan(f.grid, f.walls, nullptr, 10.125, 0.125, 0.125, 0.125);
+  // The reached cells are those west of x = 5 (cell centres at 4.875 and 4.625 here).
+  const auto from_beside = [&](double x, double y) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int dv = -2; dv <= 2; ++dv) {
+      for (int du = -2; du <= 2; ++du) {
+        const double nx = x + 0.25 * du, ny = y + 0.25 * dv;
+        if (nx < 5.0) best = std::min(best, planner.at(nx, ny) + 1.5 * 0.25 * std::hypot(du, dv));
+      }
+    }
+    return best;
+  };
+  ASSERT_TRUE(std::isfinite(planner.at(4.875, 0.125)));
+  EXPECT_NEAR(planner.at(5.125, 0.125), from_beside(5.125, 0.125), 1e-9);
+  EXPECT_NEAR(planner.at(5.375, 0.125), from_beside(5.375, 0.125), 1e-9);
+  EXPECT_GT(planner.at(5.375, 0.125), planner.at(5.125, 0.125));
+  EXPECT_EQ(planner.at(5.625, 0.125), std::numeric_limits<double>::infinity());  // three cells in
+}
+
 // A step across the way 15 m out, two cells thick: beyond trusted_m (10 m) of the robot
 // the mid range's lethal cells only cost the most, unless the long range sees a wall there.
 TEST(CostToGo, FarLethalCellsBlockOnlyWhereTheLongRangeSeesAWall) {

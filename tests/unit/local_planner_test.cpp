@@ -151,8 +151,11 @@ TEST(LocalPlanner, UnseenGroundWhereTheLidarShouldSeeIsADrop) {
 TEST(LocalPlanner, UnderWayUnseenGroundNeedsTheMidRangesMemory) {
   Planner p;
   const ToGo to_go(8.125, 0.125);
-  // Under way: the first plan was made 3 m back, farther than the lidar's blind radius.
-  p.planner.select(costmap(0, {-3.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {1.0, 0, 0});
+  // Under way: the first plan was made 3 m back, farther than the lidar's blind radius,
+  // on a costmap that did not see the ground ahead either (robot frame x 1 to 5 m).
+  Costmap before = costmap(0, {-3.0, 0.125, 0, 0, 0});
+  fill(before, 0.9, -2.2, 5.1, 2.2, kCostUnknown);
+  p.planner.select(before, to_go.grid, to_go.planner, {1.0, 0, 0});
   Costmap blind = costmap(0, kOnACentre);
   fill(blind, -2.0, -2.0, 2.0, 2.0, kCostUnknown);  // nothing of the last second's scans there
   // The mid range saw that ground coming: driven over at full speed.
@@ -165,6 +168,13 @@ TEST(LocalPlanner, UnderWayUnseenGroundNeedsTheMidRangesMemory) {
     for (auto ix = forgotten.grid.lattice(-2.0); ix < forgotten.grid.lattice(2.0); ++ix) forgotten.grid.at({ix, iy}).fill(CellCost{});
   }
   EXPECT_EQ(p.planner.select(blind, forgotten.grid, to_go.planner, {1.0, 0, 0}).status, LocalPlanStatus::kNothingSafe);
+
+  // Had the short range seen it on the way, its memory would do.
+  Planner q;
+  q.planner.select(costmap(0, {-3.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {1.0, 0, 0});
+  const LocalPlan remembered = q.planner.select(blind, forgotten.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(remembered.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(remembered.twist.speed_mps, 1.0);
 }
 
 // A pole the short range saw 1.5 m ahead, then lost (it dropped into the lidar's blind
