@@ -61,7 +61,7 @@ std::uint16_t CostToGo::traversable_step(std::uint8_t cost) const noexcept {
   return static_cast<std::uint16_t>(std::lround((1 + config_.cost_weight * cost / kCostMaxTraversable) * kUnitsPerCell));
 }
 
-void CostToGo::overlay(const NearView& near) noexcept {
+void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept {
   const Costmap& map = near.costmap;
   const double c = std::cos(map.pose.yaw_rad), s = std::sin(map.pose.yaw_rad);
   // A heading of the costmap is this many 45° steps round in the odometry frame.
@@ -99,10 +99,18 @@ void CostToGo::overlay(const NearView& near) noexcept {
           }
         }
       }
+      const auto& coarse = costs.at({origin_[0] + u, origin_[1] + v});
       for (std::size_t axis = 0; axis < kAxes; ++axis) {
-        if (best[axis] == kCostUnknown) continue;
-        step_[static_cast<std::size_t>(v * side + u) * kAxes + axis] =
-            best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};
+        std::uint16_t& step = step_[static_cast<std::size_t>(v * side + u) * kAxes + axis];
+        if (best[axis] == kCostUnknown) {
+          // Hidden from the short range although within its view — a shadow, the far side
+          // of a crest: the coarse layer's step there came from grazing views and is no
+          // better than unknown. Its negatives still block (a rim, seen from above).
+          const CellCost seen = worst_of(std::array{coarse[axis], coarse[axis + kAxes]});
+          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0) step = unknown;
+          continue;
+        }
+        step = best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};
       }
     }
   }
@@ -150,7 +158,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       }
     }
   }
-  if (near != nullptr) overlay(*near);
+  if (near != nullptr) overlay(*near, costs, unknown);
   const std::uint32_t robot = cell_at(robot_x_m, robot_y_m);
   if (robot != kNone) {
     const auto reach = static_cast<std::int64_t>(std::ceil(config_.free_radius_m / resolution_m_));

@@ -93,8 +93,9 @@ class CostToGo {
   static constexpr double kUnitsPerCell = 100;  // integer cost of one cell's straight step on easy ground
   static constexpr int kNearbyCells = 2;         // at() looks this far for a cell the search reached
 
-  // Where the short range has seen a cell, its verdict replaces the mid range's.
-  void overlay(const NearView& near) noexcept;
+  // Where the short range has seen a cell, its verdict replaces the mid range's; where it
+  // has not, the mid range's steps cost `unknown`.
+  void overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept;
   // The integer cost of entering a traversable cell of `cost` straight.
   std::uint16_t traversable_step(std::uint8_t cost) const noexcept;
   void link(std::uint32_t cell, std::uint32_t distance) noexcept;

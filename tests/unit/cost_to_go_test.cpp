@@ -14,10 +14,13 @@
 namespace {
 
 using talus::nav::CellCost;
+using talus::nav::Costmap;
 using talus::nav::CostToGo;
 using talus::nav::CostToGoConfig;
 using talus::nav::kCostLethal;
+using talus::nav::kCostUnknown;
 using talus::nav::kHeadings;
+using talus::nav::kReasonNegative;
 using talus::nav::kReasonRoughness;
 using talus::nav::kReasonSlope;
 using talus::nav::kReasonStep;
@@ -166,6 +169,47 @@ TEST(CostToGo, ABlockedCellReadsFromTheReachedCellsBesideIt) {
   EXPECT_NEAR(planner.at(5.375, 0.125), from_beside(5.375, 0.125), 1e-9);
   EXPECT_GT(planner.at(5.375, 0.125), planner.at(5.125, 0.125));
   EXPECT_EQ(planner.at(5.625, 0.125), std::numeric_limits<double>::infinity());  // three cells in
+}
+
+// The short range's fused costmap (0.1 m, 20 m a side) about the robot at (0.125, 0.125),
+// every entry `cost`, and `band` for the cells whose centres lie in x [5, 5.5).
+Costmap near_costmap(std::uint8_t cost, std::uint8_t band) {
+  Costmap c;
+  c.pose = {0.125, 0.125, 0, 0, 0};
+  c.cells.resize(200 * 200 * kHeadings);
+  for (std::size_t cy = 0; cy < 200; ++cy) {
+    for (std::size_t cx = 0; cx < 200; ++cx) {
+      const double x = 0.125 + (static_cast<double>(cx) + 0.5) * 0.1 - 10;
+      const std::uint8_t here = x >= 5.0 && x < 5.5 ? band : cost;
+      for (std::size_t h = 0; h < kHeadings; ++h) c.cells[(cy * 200 + cx) * kHeadings + h] = CellCost{here, 0};
+    }
+  }
+  return c;
+}
+
+// Where the short range has seen a cell, its verdict replaces the mid range's; where it has
+// not, within its view, the mid range's step is a guess from grazing views (the far side of
+// a crest) and costs the unknown rate — but its negatives still block.
+TEST(CostToGo, TheShortRangeJudgesWhatItSees) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, kCostLethal);  // a step across the way, in the mid range only
+  CostToGo planner(config(), kSide, kRes);
+  const auto plan_with = [&](const Costmap& costmap) {
+    const CostToGo::NearView near{costmap, 200, 0.1};
+    planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
+    return planner.at(0.125, 0.125);
+  };
+  // Seen free: straight through.
+  EXPECT_NEAR(plan_with(near_costmap(0, 0)), 10.0, 1e-9);
+  // Not seen: through at the unknown rate, 0.5 m of it.
+  EXPECT_NEAR(plan_with(near_costmap(0, kCostUnknown)), 10.0 + 0.5 * 0.5, 1e-9);
+  // Seen lethal: out of the window and round.
+  EXPECT_GT(plan_with(near_costmap(0, kCostLethal)), 40.0);
+  // A negative the short range does not see keeps blocking.
+  for (auto iy = f.grid.lattice(-25.0); iy < f.grid.lattice(25.0); ++iy) {
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) f.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonNegative});
+  }
+  EXPECT_GT(plan_with(near_costmap(0, kCostUnknown)), 40.0);
 }
 
 // A step across the way 15 m out, two cells thick: beyond trusted_m (10 m) of the robot
