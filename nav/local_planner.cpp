@@ -16,6 +16,13 @@ constexpr unsigned kStraight = 2, kDiagonal = 3;
 // places the robot reaches next were seen from about that far.
 constexpr double kRememberReaches = 2.0;
 
+// An obstacle is remembered where the short range last saw its cell lethal at every
+// heading: within the footprint's inscribed radius of it, which the 45° steps between the
+// costmap's headings and the odometry frame's cannot misplace. (Remembering each heading's
+// verdict on its own, the robot later read a heading's neighbour as lethal and dithered on
+// rough ground, where lethal entries come and go.)
+constexpr unsigned kEveryHeading = (1u << kHeadings) - 1;
+
 // remembered_'s values.
 constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2;
 
@@ -172,7 +179,7 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
           // one heading and enough at the next: the ground was seen all the same.
           const bool beside = seen[(at + 1) % kHeadings].cost <= kCostMaxTraversable &&
                               seen[(at + kHeadings - 1) % kHeadings].cost <= kCostMaxTraversable;
-          if ((last >> at) & 1u) {
+          if ((last & kEveryHeading) == kEveryHeading) {
             remembered[h] = kObstacle;
             lethal = true;
           } else if ((last >> (at + kHeadings)) & 1u || then <= kCostMaxTraversable ||

@@ -20,9 +20,10 @@
 //     the costmap calls the last cells before the edge traversable;
 //   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
 //     not see the near side of a wall beside it;
-//   - unseen where the short range last saw it lethal is lethal, and where it last saw it
-//     traversable is remembered ground: the planner keeps what the short range saw last,
-//     entry by entry in the odometry frame, as long as the place is within reach.
+//   - unseen where the short range last saw it lethal at every heading is lethal, and
+//     where it last saw it traversable is remembered ground: the planner keeps what the
+//     short range saw last, entry by entry in the odometry frame, out to twice the sweeps'
+//     reach.
 // The settling's negative reason on an unknown cell (ground around the footprint, none
 // under part of it) is not trusted on its own: between a single scan's rings it looks the
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
@@ -105,7 +106,7 @@ class LocalPlanner {
   std::vector<std::uint8_t> remembers_;  // per cell: within the memory's reach
   // Per entry, when unseen now: kForgotten, kGround (the short range last saw it
   // traversable, or the mid range saw ground there) or kObstacle (the short range last saw
-  // it lethal).
+  // its cell lethal at every heading).
   std::vector<std::uint8_t> remembered_;
   // What the short range last saw in the odometry frame, at its resolution: per cell, bit
   // h set where heading h (the odometry frame's) was lethal, bit 8 + h where it was

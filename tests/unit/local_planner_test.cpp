@@ -210,6 +210,23 @@ TEST(LocalPlanner, RemembersAnObstacleTheShortRangeNoLongerSees) {
   EXPECT_TRUE(crosses_the_pole(free));
   const LocalPlan after = p.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0});
   EXPECT_TRUE(crosses_the_pole(after));
+
+  // Lethal at all headings but one (the edge of an obstacle's configuration space, which
+  // the 45° steps of heading would misplace): not remembered as an obstacle, and the
+  // straight primitive (heading 0) crosses it once it is out of sight.
+  Planner q;
+  q.planner.select(costmap(0, {-20.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {1.0, 0, 0});
+  Costmap edge = costmap(0, kOnACentre);
+  for (std::size_t cy = 0; cy < kSide; ++cy) {
+    for (std::size_t cx = 0; cx < kSide; ++cx) {
+      const double x = (static_cast<double>(cx) + 0.5) * kRes - 10, y = (static_cast<double>(cy) + 0.5) * kRes - 10;
+      if (x >= 1.2 && x < 2.2 && y >= -0.6 && y < 0.8) {
+        for (std::size_t h = 0; h + 1 < kHeadings; ++h) edge.cells[(cy * kSide + cx) * kHeadings + h] = {kCostLethal, kReasonStep};
+      }
+    }
+  }
+  q.planner.select(edge, to_go.grid, to_go.planner, {1.0, 0, 0});
+  EXPECT_TRUE(crosses_the_pole(q.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0})));
 }
 
 TEST(LocalPlanner, KeepsOffTheRimOfGroundItShouldHaveSeen) {
