@@ -5,23 +5,28 @@
 // The local planner reads that field at its primitives' ends, as progress; the path down
 // its gradient from the robot is the plan, for pictures and for whoever wants one.
 //
-// What a cell costs to cross, per metre, at the heading of the move — the search's eight
-// moves are the layers' eight headings, so a gap the robot fits through lengthwise stays
-// open where the worst heading would close it: a lethal one cannot be entered — unless
-// roughness or slope alone made it lethal, which at this layer's coarse cells and
-// registered scans is as often the registration's noise as the ground's (the mine's
-// rough floor reads so in bands across the tunnel), so it costs the most a traversable
-// one does and the short range decides. Farther than trusted_m from the robot
-// the layer sees the ground at grazing angles, and its steps and negatives there are as
-// often a crest's shadow or the foot of a slope as a hole (the mine's 12° ramp down from a
-// landing reads as a maze of them): there only the long range's walls block, and any other
-// lethal cell costs the most. An unknown one costs unknown_factor, so the search explores
-// the unseen rather than give up but prefers ground it has seen — except, within
-// trusted_m, one with the negative reason (ground around it, none under: a rim, a hole, a
-// shadow), which the local planner will not enter either; a traversable one
-// 1 + cost_weight × cost/252. Where the short range's fused costmap has seen a cell, its
-// verdict replaces all this: the best of its 0.1 m cells under the mid cell, so that a gap
-// the coarse footprint closes stays open, and blocked where all it saw there is lethal.
+// What a cell costs to cross, per metre, is judged at the heading of the move: the
+// search's eight moves are the layers' eight headings, so a gap the robot fits through
+// lengthwise stays open where the worst heading would close it. Each cell is taken from
+// the finest layer that sees it:
+//   - the short range's fused costmap, where it has seen the cell: the best of its 0.1 m
+//     cells under the mid cell (a gap the coarse footprint closes stays open), blocked
+//     where all it saw there is lethal. Where its view has no return (a shadow, the far
+//     side of a crest) the mid range's steps there came from grazing views and cost the
+//     unknown rate; its negatives still block;
+//   - the mid range, out to trusted_m from the robot: a lethal cell cannot be entered —
+//     unless roughness or slope alone made it lethal, which at these coarse cells and
+//     registered scans is as often the registration's noise as the ground's (the mine's
+//     rough floor reads so in bands across the tunnel), so it costs the most a
+//     traversable one does and the short range decides; an unseen one with the negative
+//     reason (ground around it, none under: a rim, a hole) cannot be entered either, as
+//     the local planner will not enter it;
+//   - beyond trusted_m the mid range sees the ground at grazing angles, and its steps and
+//     negatives there are as often a crest's shadow or the foot of a slope as a hole (the
+//     mine's 12° ramp down from a landing reads as a maze of them): only the long range's
+//     walls block, and any other lethal cell costs the most.
+// An unknown cell costs unknown_factor, so the search explores the unseen rather than give
+// up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only
 // way to a goal beyond the window, and the way round a tunnel that turns outside it. The
