@@ -9,7 +9,17 @@ namespace talus::nav {
 namespace {
 // A diagonal step costs √2 of a straight one: 181/128 = 1.41406.
 constexpr std::uint32_t diagonal(std::uint32_t straight) noexcept { return (straight * 181) >> 7; }
+
+// A cell crossed along an axis: the footprint at that heading or its reverse (they settle
+// alike; the worse of the two, to be sure).
+CellCost along(const std::array<CellCost, kHeadings>& headings, std::size_t axis) noexcept {
+  return worst_of(std::array{headings[axis], headings[axis + kHeadings / 2]});
+}
 }  // namespace
+
+double CostToGo::centre_m(std::int64_t lattice) const noexcept {
+  return (static_cast<double>(lattice) + 0.5) * resolution_m_;
+}
 
 CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, double resolution_m)
     : config_(config),
@@ -64,10 +74,7 @@ std::uint16_t CostToGo::traversable_step(std::uint8_t cost) const noexcept {
 void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept {
   const Costmap& map = near.costmap;
   const double c = std::cos(map.pose.yaw_rad), s = std::sin(map.pose.yaw_rad);
-  // A heading of the costmap is this many 45° steps round in the odometry frame.
-  const auto turn = static_cast<std::size_t>(
-      (std::lround(map.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) + static_cast<long>(kHeadings)) %
-      static_cast<long>(kHeadings));
+  const std::size_t turn = headings_turned(map.pose.yaw_rad);  // costmap -> odometry frame
   const double half = 0.5 * near.resolution_m * static_cast<double>(near.cells_per_side);
   const double inside = half - resolution_m_;  // a mid cell's samples all fall in the costmap
   const auto span = static_cast<std::int64_t>(std::ceil(half / resolution_m_)) + 1;
@@ -76,8 +83,7 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
   const auto side = static_cast<std::int64_t>(side_);
   for (std::int64_t v = std::max<std::int64_t>(0, pv - span); v <= std::min(side - 1, pv + span); ++v) {
     for (std::int64_t u = std::max<std::int64_t>(0, pu - span); u <= std::min(side - 1, pu + span); ++u) {
-      const double x = (static_cast<double>(origin_[0] + u) + 0.5) * resolution_m_ - map.pose.x_m;
-      const double y = (static_cast<double>(origin_[1] + v) + 0.5) * resolution_m_ - map.pose.y_m;
+      const double x = centre_m(origin_[0] + u) - map.pose.x_m, y = centre_m(origin_[1] + v) - map.pose.y_m;
       const double rx = c * x + s * y, ry = -s * x + c * y;  // the robot frame
       if (std::abs(rx) > inside || std::abs(ry) > inside) continue;
       // The fine cells under a 3 x 3 pattern across the mid cell, at every heading: the
@@ -106,7 +112,7 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
           // Hidden from the short range although within its view — a shadow, the far side
           // of a crest: the coarse layer's step there came from grazing views and is no
           // better than unknown. Its negatives still block (a rim, seen from above).
-          const CellCost seen = worst_of(std::array{coarse[axis], coarse[axis + kAxes]});
+          const CellCost seen = along(coarse, axis);
           if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0) step = unknown;
           continue;
         }
@@ -132,22 +138,16 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
     for (std::size_t u = 0; u < side_; ++u) {
       const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
       const bool trusted = within(u, v);
-      bool far_wall_known = false, far_wall = false;
+      // Beyond trusted_m only the long range's walls block (see the header).
+      const bool far_wall = !trusted && worst_of(headings).cost == kCostLethal &&
+                            walls.get({walls.lattice(centre_m(origin_[0] + static_cast<std::int64_t>(u))),
+                                      walls.lattice(centre_m(origin_[1] + static_cast<std::int64_t>(v)))})
+                                    .cost == kCostLethal;
       for (std::size_t axis = 0; axis < kAxes; ++axis) {
-        // A heading and its reverse settle alike; the worse of the two, to be sure.
-        const CellCost c = worst_of(std::array{headings[axis], headings[axis + kAxes]});
+        const CellCost c = along(headings, axis);
         std::uint16_t& step = step_[(v * side_ + u) * kAxes + axis];
         if (c.cost == kCostLethal) {
-          bool blocks = trusted && (c.reasons & ~(kReasonRoughness | kReasonSlope)) != 0;  // see the header
-          if (!trusted) {
-            if (!far_wall_known) {
-              const double x = (static_cast<double>(origin_[0] + static_cast<std::int64_t>(u)) + 0.5) * resolution_m_;
-              const double y = (static_cast<double>(origin_[1] + static_cast<std::int64_t>(v)) + 0.5) * resolution_m_;
-              far_wall = walls.get({walls.lattice(x), walls.lattice(y)}).cost == kCostLethal;
-              far_wall_known = true;
-            }
-            blocks = far_wall;
-          }
+          const bool blocks = trusted ? (c.reasons & ~(kReasonRoughness | kReasonSlope)) != 0 : far_wall;
           step = blocks ? 0 : hardest;
         } else if (c.cost == kCostUnknown) {
           // A rim, a hole or a shadow near the robot: the local planner will not enter it.
@@ -193,8 +193,8 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       if (u != 0 && v != 0 && u != side_ - 1 && v != side_ - 1) continue;
       const auto cell = static_cast<std::uint32_t>(v * side_ + u);
       if (blocked(cell) || cell == goal) continue;
-      const double x = (static_cast<double>(origin_[0]) + static_cast<double>(u) + 0.5) * resolution_m_;
-      const double y = (static_cast<double>(origin_[1]) + static_cast<double>(v) + 0.5) * resolution_m_;
+      const double x = centre_m(origin_[0] + static_cast<std::int64_t>(u));
+      const double y = centre_m(origin_[1] + static_cast<std::int64_t>(v));
       const double cells_on = std::hypot(goal_x_m - x, goal_y_m - y) / resolution_m_;
       seed(cell, static_cast<std::uint32_t>(std::lround(config_.unknown_factor * kUnitsPerCell * cells_on)));
     }
@@ -289,8 +289,7 @@ std::size_t CostToGo::path(double x_m, double y_m, std::span<Pose2D> out) const 
   const auto side = static_cast<std::int64_t>(side_);
   while (cell != kNone && distance_[cell] != kInfinite && count < out.size()) {
     const auto u = static_cast<std::int64_t>(cell % side_), v = static_cast<std::int64_t>(cell / side_);
-    out[count++] = {(static_cast<double>(origin_[0] + u) + 0.5) * resolution_m_,
-                    (static_cast<double>(origin_[1] + v) + 0.5) * resolution_m_, 0};
+    out[count++] = {centre_m(origin_[0] + u), centre_m(origin_[1] + v), 0};
     std::uint32_t best = cell;
     for (std::int64_t dv = -1; dv <= 1; ++dv) {
       for (std::int64_t du = -1; du <= 1; ++du) {

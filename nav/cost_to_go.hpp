@@ -101,6 +101,8 @@ class CostToGo {
   // Where the short range has seen a cell, its verdict replaces the mid range's; where it
   // has not, the mid range's steps cost `unknown`.
   void overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept;
+  // The centre of lattice cell `lattice` along either axis.
+  double centre_m(std::int64_t lattice) const noexcept;
   // The integer cost of entering a traversable cell of `cost` straight.
   std::uint16_t traversable_step(std::uint8_t cost) const noexcept;
   void link(std::uint32_t cell, std::uint32_t distance) noexcept;

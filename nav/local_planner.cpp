@@ -138,11 +138,7 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
   const std::size_t side = library_.config().cells_per_side;
   const double res = library_.config().resolution_m, half = 0.5 * res * static_cast<double>(side);
   const double c = std::cos(costmap.pose.yaw_rad), s = std::sin(costmap.pose.yaw_rad);
-  // A heading of the robot frame is this many 45° steps round in the odometry frame.
-  const auto turn = static_cast<std::size_t>(
-      (std::lround(costmap.pose.yaw_rad / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) +
-       static_cast<long>(kHeadings)) %
-      static_cast<long>(kHeadings));
+  const std::size_t turn = headings_turned(costmap.pose.yaw_rad);  // robot frame -> odometry frame
   last_seen_.centre_on({costmap.pose.x_m, costmap.pose.y_m});
   for (std::size_t cell = 0; cell < side * side; ++cell) {
     const CellCost* headings = &costmap.cells[cell * kHeadings];

@@ -26,8 +26,10 @@
 // the first is what summed-area tables can count. Sized at construction; a scan
 // allocates nothing.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -55,6 +57,13 @@ struct SettlingConfig {
 };
 
 inline constexpr std::size_t kHeadings = 8;  // every 45°, heading 0 along the robot's x
+
+// How many headings round (0 .. kHeadings - 1, the nearest) a frame turned by yaw_rad is:
+// heading h of the turned frame is heading h + headings_turned(yaw_rad) of the other.
+inline std::size_t headings_turned(double yaw_rad) noexcept {
+  const auto n = static_cast<long>(kHeadings);
+  return static_cast<std::size_t>((std::lround(yaw_rad / (std::numbers::pi / 4)) % n + n) % n);
+}
 
 struct SettledPose {
   PlaneFit plane;           // in the grid of the heading (robot frame for even headings)

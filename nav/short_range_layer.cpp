@@ -53,10 +53,7 @@ void ShortRangeLayer::fuse() noexcept {
     const double co = std::cos(older.pose.yaw_rad), so = std::sin(older.pose.yaw_rad);
     const double dx = latest.pose.x_m - older.pose.x_m, dy = latest.pose.y_m - older.pose.y_m;
     const double tx = co * dx + so * dy, ty = -so * dx + co * dy;  // latest's origin in older's frame
-    // A heading of the latest frame is this many 45° steps round in the older one.
-    const auto shift = static_cast<std::size_t>(
-        (std::lround(dyaw / (std::numbers::pi / 4)) % static_cast<long>(kHeadings) + static_cast<long>(kHeadings)) %
-        static_cast<long>(kHeadings));
+    const std::size_t shift = headings_turned(dyaw);  // latest's headings in the older frame
     for (std::size_t cy = 0; cy < side; ++cy) {
       const double y = (static_cast<double>(cy) + 0.5) * res - half;
       for (std::size_t cx = 0; cx < side; ++cx) {

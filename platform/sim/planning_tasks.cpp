@@ -18,7 +18,8 @@ void MidRangePlannerTask::step(const rt::TaskContext&) {
   const nav::ShortRangeLayer& short_range = short_range_.layer();
   const nav::CostToGo::NearView near{short_range.fused(), short_range.cells_per_side(),
                                      short_range.config().settling.resolution_m};
-  cost_to_go_.plan(layer.grid(), long_range_.layer().walls(), short_range.size() > 0 ? &near : nullptr, goal.x_m, goal.y_m, layer.pose().x_m, layer.pose().y_m);
+  cost_to_go_.plan(layer.grid(), long_range_.layer().walls(), short_range.size() > 0 ? &near : nullptr, goal.x_m,
+                   goal.y_m, layer.pose().x_m, layer.pose().y_m);
 }
 
 LocalPlannerTask::LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimitiveLibrary& library,
