@@ -20,10 +20,9 @@
 //     the costmap calls the last cells before the edge traversable;
 //   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
 //     not see the near side of a wall beside it;
-//   - unseen where the short range last saw it lethal at every heading is lethal, and
-//     where it last saw it traversable is remembered ground: the planner keeps what the
-//     short range saw last, entry by entry in the odometry frame, out to twice the sweeps'
-//     reach.
+//   - unseen where the short range last saw its cell lethal at every heading is lethal.
+// What the short range saw last is kept entry by entry in the odometry frame, out to
+// twice the sweeps' reach.
 // The settling's negative reason on an unknown cell (ground around the footprint, none
 // under part of it) is not trusted on its own: between a single scan's rings it looks the
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
