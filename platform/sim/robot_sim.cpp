@@ -174,7 +174,9 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
   const double dy = (speed_mps_ * std::sin(yaw_mid) + lateral_mps_ * std::cos(yaw_mid)) * dt_s;
   const double yaw = std::remainder(pose_.yaw_rad + yaw_rate_radps_ * dt_s, 2.0 * std::numbers::pi);
 
-  // Contacts meeting a rise higher than a step: blocked by a wall, a rock, a stair too high.
+  // Contacts meeting a rise higher than a step above where they are — on their ground, or
+  // hanging at the chassis' plane over a hole the other contacts bridge: blocked by a
+  // wall, a rock, a stair too high.
   const auto contacts = contacts_body();
   const double c0 = std::cos(pose_.yaw_rad), s0 = std::sin(pose_.yaw_rad);
   const double c1 = std::cos(yaw), s1 = std::sin(yaw);
@@ -184,15 +186,16 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
     const auto& p = contacts[i];
     const double before = contact_ground(pose_.x_m, pose_.y_m, c0, s0, p)[2];
     const double after = contact_ground(pose_.x_m + dx, pose_.y_m + dy, c1, s1, p)[2];
-    if (after - before > robot_.max_step_m + kStepMarginM) {
+    const double plane_z = pose_.z_m + sink_m_ - std::tan(pose_.pitch_rad) * p[0] + std::tan(pose_.roll_rad) * p[1];
+    const double rise = after - std::max(before, plane_z);
+    if (rise > robot_.max_step_m + kStepMarginM) {
       char text[96];
-      std::snprintf(text, sizeof text, "a %.2f m rise against a %.2f m step limit", after - before, robot_.max_step_m);
+      std::snprintf(text, sizeof text, "a %.2f m rise against a %.2f m step limit", rise, robot_.max_step_m);
       fail(FailureKind::kCollision, text);
       return;
     }
     // A contact whose ground lies more than a step below the plane the robot stands on
     // (over a cliff edge or a hole) no longer carries it.
-    const double plane_z = pose_.z_m + sink_m_ - std::tan(pose_.pitch_rad) * p[0] + std::tan(pose_.roll_rad) * p[1];
     const bool supported = plane_z - after <= robot_.max_step_m + kStepMarginM;
     supported_contacts[i] = supported;
     if (supported && p[0] > 0) dangling_front = false;

@@ -62,6 +62,21 @@ TEST(RobotSim, DrivingIntoAWallIsACollision) {
   EXPECT_NEAR(robot.failures()[0].x_m, 5.0 - 0.495, 0.06);
 }
 
+// A hole 0.3 m across and 0.5 m deep under the left wheels' track only: each left contact
+// in turn hangs over it at the chassis' plane while the others carry the robot, and meets
+// the far rim level with itself — no fall, no rise. (Measured from the hole's floor, the
+// rim was once a 0.5 m rise: a collision.)
+TEST(RobotSim, AContactHangsOverAHoleTheOthersBridge) {
+  const RobotConfig robot_config = husky();
+  const double left = 0.5 * robot_config.track_width_m;
+  AnalyticWorld world([&](double x, double y) { return std::hypot(x - 3.0, y - left) < 0.15 ? -0.5f : 0.0f; });
+  RobotSim robot(world, robot_config, {0, 0, 0});
+  drive(robot, 1.0, 6.0);
+  EXPECT_TRUE(robot.failures().empty()) << robot.failures()[0].detail.data();
+  EXPECT_GT(robot.pose().x_m, 5.0);
+  EXPECT_NEAR(robot.pose().z_m, 0.0, 1e-9);
+}
+
 TEST(RobotSim, ClimbingATooSteepRampIsATipOver) {
   const double slope = std::tan(40.0 * std::numbers::pi / 180.0);
   AnalyticWorld world([&](double x, double) { return x < 5.0 ? 0.0f : static_cast<float>(slope * (x - 5.0)); });
