@@ -20,11 +20,13 @@ constexpr double kRememberReaches = 2.0;
 // heading: within the footprint's inscribed radius of it, which the 45° steps between the
 // costmap's headings and the odometry frame's cannot misplace. (Remembering each heading's
 // verdict on its own, the robot later read a heading's neighbour as lethal and dithered on
-// rough ground, where lethal entries come and go.)
+// rough ground, where lethal entries come and go.) Ground last seen traversable at every
+// heading is, by the same token, ground at any heading, even beside an obstacle; and so
+// is the ground under the robot.
 constexpr unsigned kEveryHeading = (1u << kHeadings) - 1;
 
 // remembered_'s values.
-constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2;
+constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2, kSureGround = 3;
 
 struct SweepTotals {
   std::uint32_t cost = 0, entries = 0;
@@ -38,7 +40,7 @@ struct ScoringView {
   const std::uint8_t* clearance;
   std::uint32_t unknown_cost;
   std::uint32_t unknown_near_lethal;  // half cells: closer, an unknown entry is lethal
-  const std::uint8_t* remembered;     // per entry: unseen now, but the mid range saw ground there
+  const std::uint8_t* remembered;     // per entry, when unseen now: what is remembered there
   const std::uint8_t* rim;            // per cell: distance to unseen ground it should have seen
   std::uint32_t rim_margin;           // half cells: closer, an entry is lethal
 };
@@ -49,7 +51,8 @@ bool walk(std::span<const std::uint32_t> sweep, const ScoringView& view, SweepTo
   for (const std::uint32_t entry : sweep) {
     const CellCost cell = view.cells[entry];
     const std::uint32_t c = cell.cost, near = view.clearance[entry / kHeadings];
-    const bool enterable = view.remembered[entry] == kGround && near >= view.unknown_near_lethal;
+    const bool enterable = view.remembered[entry] == kSureGround ||
+                           (view.remembered[entry] == kGround && near >= view.unknown_near_lethal);
     const std::uint32_t judged = view.rim[entry / kHeadings] < view.rim_margin ? kCostLethal
                                  : c != kCostUnknown                          ? c
                                  : enterable                                  ? view.unknown_cost
@@ -113,6 +116,7 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
   rim_.assign(side * side, 0);
   reach_.assign(side * side, 0);
   remembers_.assign(side * side, 0);
+  underneath_.assign(side * side, 0);
   // The farthest a sweep's entry can lie: the longest primitive and a cell.
   double reach_m = 0;
   for (std::size_t f = 0; f < library.first_motions(); ++f) {
@@ -126,6 +130,7 @@ LocalPlanner::LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPla
       const double cx = (static_cast<double>(x) + 0.5) * res - half, cy = (static_cast<double>(y) + 0.5) * res - half;
       reach_[y * side + x] = std::hypot(cx, cy) <= reach_m ? 1 : 0;
       remembers_[y * side + x] = std::hypot(cx, cy) <= kRememberReaches * reach_m ? 1 : 0;
+      underneath_[y * side + x] = std::hypot(cx, cy) <= config.underneath_m ? 1 : 0;
     }
   }
 }
@@ -178,6 +183,8 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
           if ((last & kEveryHeading) == kEveryHeading) {
             remembered[h] = kObstacle;
             lethal = true;
+          } else if ((last >> kHeadings) == kEveryHeading || underneath_[cell] != 0) {
+            remembered[h] = kSureGround;
           } else if ((last >> (at + kHeadings)) & 1u || then <= kCostMaxTraversable ||
                      (then == kCostUnknown && (beside || start_area))) {
             remembered[h] = kGround;
@@ -221,7 +228,8 @@ LocalPlan LocalPlanner::score(const Costmap& costmap, const CostToGo& to_go, con
   for (std::size_t f = 0; f < library_.first_motions(); ++f) {
     const Twist2D& first = library_.first(f).twist;
     if (std::abs(first.speed_mps - current.speed_mps) > reachable_change ||
-        std::abs(first.lateral_mps - current.lateral_mps) > reachable_change) {
+        std::abs(first.lateral_mps - current.lateral_mps) > reachable_change ||
+        std::abs(first.yaw_rate_radps - current.yaw_rate_radps) > limits.max_yaw_rate_radps + 1e-9) {
       continue;
     }
     ++plan.admissible_first_motions;

@@ -19,7 +19,12 @@
 //     footprint barely overhanging a drop still finds ground under each of its parts, so
 //     the costmap calls the last cells before the edge traversable;
 //   - unseen within unknown_near_lethal_m of a lethal cell is lethal: a sparse lidar does
-//     not see the near side of a wall beside it;
+//     not see the near side of a wall beside it — unless the short range last saw the
+//     cell traversable at every heading: then no heading's footprint reached an obstacle,
+//     which the 45° steps between the costmap's headings and the odometry frame's cannot
+//     misplace (a lane between poles, fallen into the lidars' blind radius), or the cell
+//     lies within underneath_m of the robot: the ground under it now, where it stands —
+//     among rocks the settling calls lethal, the robot was otherwise walled in where it stood;
 //   - unseen where the short range last saw its cell lethal at every heading is lethal.
 // What the short range saw last is kept entry by entry in the odometry frame, out to
 // twice the sweeps' reach.
@@ -35,7 +40,10 @@
 //                  backing up;
 // and a first motion's value is its best continuation's score plus safe_weight times the
 // share of its continuations that are safe. First motions the platform cannot reach from
-// the current speed within the first motion (max_accel_mps2) are not considered.
+// the current speed within the first motion (max_accel_mps2) are not considered, nor those
+// turning more than the top yaw rate away from the current one: a sweep assumes its yaw
+// rate from the start, and the drives take half a second to reverse a full turn — choosing
+// hard left and hard right in turn, the robot weaved through a pole field into a pole.
 //
 // When no first motion is safe the plan says so — kNothingSafe, the robot stops — and so
 // it does when the robot's own place has no way to the goal (kNoRoute): reasons the
@@ -55,6 +63,7 @@ namespace talus::nav {
 struct LocalPlannerConfig {
   std::uint8_t unknown_cost = 100;  // the risk posture: what an unseen cell costs (254: never enter one)
   double unknown_free_radius_m = 2.0;  // the lidars cannot see the ground this close (platform: from their mounts)
+  double underneath_m = 0.3;           // the footprint's half width (platform: from the robot model)
   double unknown_near_lethal_m = 0.5;
   double rim_margin_m = 0.6;
   double cost_weight = 0.3;
@@ -103,9 +112,11 @@ class LocalPlanner {
   std::vector<std::uint8_t> rim_;    // per cell, chamfer distance to an unseen one not remembered
   std::vector<std::uint8_t> reach_;  // per cell: within a sweep's reach
   std::vector<std::uint8_t> remembers_;  // per cell: within the memory's reach
-  // Per entry, when unseen now: kForgotten, kGround (the short range last saw it
-  // traversable, or the mid range saw ground there) or kObstacle (the short range last saw
-  // its cell lethal at every heading).
+  std::vector<std::uint8_t> underneath_;  // per cell: within underneath_m of the robot
+  // Per entry, when unseen now: kForgotten, kSureGround (the short range last saw its
+  // cell traversable at every heading, or it lies under the robot), kGround (the short range last saw it traversable,
+  // or the mid range saw ground there) or kObstacle (the short range last saw its cell
+  // lethal at every heading).
   std::vector<std::uint8_t> remembered_;
   // What the short range last saw in the odometry frame, at its resolution: per cell, bit
   // h set where heading h (the odometry frame's) was lethal, bit 8 + h where it was

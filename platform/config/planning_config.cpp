@@ -68,6 +68,7 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   lp.unknown_cost = static_cast<std::uint8_t>(r.required_in_range<std::uint32_t>(l, "unknown_cost", s, 0, nav::kCostLethal));
   lp.unknown_free_radius_m =
       std::min(radius_m, blind_radius_m(robot) + r.required_in_range<double>(l, "blind_margin_m", s, 0.0, radius_m));
+  lp.underneath_m = 0.5 * robot.width_m;
   lp.unknown_near_lethal_m = r.required_in_range<double>(l, "unknown_near_lethal_m", s, 0.0, 5.0);
   lp.rim_margin_m = r.required_in_range<double>(l, "rim_margin_m", s, 0.0, 5.0);
   lp.cost_weight = r.required_in_range<double>(l, "cost_weight", s, 0.0, 100.0);

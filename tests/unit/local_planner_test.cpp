@@ -229,6 +229,87 @@ TEST(LocalPlanner, RemembersAnObstacleTheShortRangeNoLongerSees) {
   EXPECT_TRUE(crosses_the_pole(q.planner.select(lost, to_go.grid, to_go.planner, {1.0, 0, 0})));
 }
 
+// A lane 0.8 m wide (in configuration space) between two rows of poles, seen clear at
+// every heading from 3 m back and then fallen into the lidar's blind radius: remembered
+// as ground even within unknown_near_lethal_m of the poles, and driven straight down.
+// Seen clear at one heading only, it is not: that verdict, moved by the 45° steps
+// between the costmap's headings and the odometry frame's, could belong to a footprint
+// turned into a pole.
+TEST(LocalPlanner, ALaneSeenClearAtEveryHeadingIsRememberedBesidePoles) {
+  const ToGo to_go(8.125, 0.125);
+  ToGo unseen(8.125, 0.125);  // and the mid range, blind to the lane, never saw it
+  for (auto iy = unseen.grid.lattice(-0.5); iy < unseen.grid.lattice(0.5); ++iy) {
+    for (auto ix = unseen.grid.lattice(-2.0); ix < unseen.grid.lattice(6.0); ++ix) unseen.grid.at({ix, iy}).fill(CellCost{});
+  }
+  const auto lane = [](std::uint8_t cost) {
+    Costmap c = costmap(0, kOnACentre);
+    fill(c, -10, 0.5, 10, 10, kCostLethal);
+    fill(c, -10, -10, 10, -0.3, kCostLethal);
+    fill(c, 0.5, -0.3, 3.0, 0.5, cost);
+    return c;
+  };
+  const auto from_3m_back = [&](Costmap c) {
+    c.pose = {-2.875, 0.125, 0, 0, 0};
+    return c;
+  };
+  const Costmap blind = lane(kCostUnknown);
+
+  Planner seen_clear;
+  seen_clear.planner.select(costmap(0, {-20.0, 0.125, 0, 0, 0}), unseen.grid, to_go.planner, {1.0, 0, 0});
+  seen_clear.planner.select(from_3m_back(lane(0)), unseen.grid, to_go.planner, {1.0, 0, 0});
+  const LocalPlan down = seen_clear.planner.select(blind, unseen.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(down.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(down.twist.speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(down.twist.yaw_rate_radps, 0.0);
+
+  Planner one_heading;
+  one_heading.planner.select(costmap(0, {-20.0, 0.125, 0, 0, 0}), unseen.grid, to_go.planner, {1.0, 0, 0});
+  Costmap partly = from_3m_back(lane(0));
+  for (std::size_t e = 0; e < partly.cells.size(); ++e) {
+    if (e % kHeadings != 0 && partly.cells[e].cost == 0) partly.cells[e] = {kCostLethal, kReasonStep};
+  }
+  one_heading.planner.select(partly, unseen.grid, to_go.planner, {1.0, 0, 0});
+  const LocalPlan held = one_heading.planner.select(blind, unseen.grid, to_go.planner, {1.0, 0, 0});
+  if (held.status == LocalPlanStatus::kMoving) {
+    // At most a creep that stops short of the unseen lane.
+    for (double t = 0; t <= one_heading.library.duration_s(held.first, held.continuation); t += 0.02) {
+      EXPECT_LT(one_heading.library.pose_at(held.first, held.continuation, t).x_m, 0.5) << "t " << t;
+    }
+  }
+}
+
+// Standing in the lidar's blind radius with a rock's configuration space 0.1 m ahead of
+// its centre: the ground under the robot is where it stands, not unseen ground beside an
+// obstacle, so it can turn away; forward, beside the rock, stays closed.
+TEST(LocalPlanner, TheGroundUnderTheRobotIsWhereItStands) {
+  Planner p;
+  const ToGo to_go(8.125, 0.125);
+  p.planner.select(costmap(0, {-20.0, 0.125, 0, 0, 0}), to_go.grid, to_go.planner, {});
+  Costmap blind = costmap(0, kOnACentre);
+  fill(blind, -2.0, -2.0, 2.0, 2.0, kCostUnknown);
+  fill(blind, 0.2, -0.8, 1.0, 1.0, kCostLethal);
+  const LocalPlan plan = p.planner.select(blind, to_go.grid, to_go.planner, {});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_LE(plan.twist.speed_mps, 0.0);
+}
+
+// Turning right at the top yaw rate, with the goal ahead on the left: the planner may
+// straighten up this decision, not yet turn left — the drives could not follow a sweep
+// that reverses the turn at once.
+TEST(LocalPlanner, NeverReversesAFullTurnInOneDecision) {
+  Planner p;
+  const ToGo to_go(4.125, 4.125);
+  const double top = husky().max_yaw_rate_radps;
+  const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, -top});
+  ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
+  // Of the 4 speeds x 31 curvatures, the 16 turning right or straight, and the 2 turns
+  // on the spot to the right.
+  EXPECT_EQ(plan.admissible_first_motions, 4u * 16 + 2);
+  const LocalPlan from_straight = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, 0});
+  EXPECT_GT(from_straight.twist.yaw_rate_radps, 0.0);
+}
+
 TEST(LocalPlanner, KeepsOffTheRimOfGroundItShouldHaveSeen) {
   Planner p;
   const ToGo to_go(8.125, 3.125);  // ahead and to the left
