@@ -86,6 +86,7 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
       const double x = centre_m(origin_[0] + u) - map.pose.x_m, y = centre_m(origin_[1] + v) - map.pose.y_m;
       const double rx = c * x + s * y, ry = -s * x + c * y;  // the robot frame
       if (std::abs(rx) > inside || std::abs(ry) > inside) continue;
+      const bool blind = rx * rx + ry * ry <= config_.blind_radius_m * config_.blind_radius_m;
       // The fine cells under a 3 x 3 pattern across the mid cell, at every heading: the
       // best of them is the way through it (a gap the coarse footprint closes), and the
       // cell is blocked only where every one the short range saw is lethal.
@@ -113,7 +114,7 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
           // of a crest: the coarse layer's step there came from grazing views and is no
           // better than unknown. Its negatives still block (a rim, seen from above).
           const CellCost seen = along(coarse, axis);
-          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0) step = unknown;
+          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0 && !blind) step = unknown;
           continue;
         }
         step = best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};

@@ -13,7 +13,9 @@
 //     cells under the mid cell (a gap the coarse footprint closes stays open), blocked
 //     where all it saw there is lethal. Where its view has no return (a shadow, the far
 //     side of a crest) the mid range's steps there came from grazing views and cost the
-//     unknown rate; its negatives still block;
+//     unknown rate; its negatives still block. Within blind_radius_m, where the lidars
+//     see nothing of what is beside the robot, the mid range — which saw it coming —
+//     keeps its verdict (else a wall beside the robot opened onto the unseen rock behind);
 //   - the mid range, out to trusted_m from the robot: a lethal cell cannot be entered —
 //     unless roughness or slope alone made it lethal, which at these coarse cells and
 //     registered scans is as often the registration's noise as the ground's (the mine's
@@ -59,6 +61,7 @@ struct CostToGoConfig {
   double unknown_factor = 1.5;  // an unseen cell's cost per metre
   double free_radius_m = 1.0;
   double trusted_m = 10.0;  // farther from the robot, only the long range's walls block
+  double blind_radius_m = 2.0;  // the lidars see no ground this close (platform: from their mounts)
   double reach_m = 10.0;        // settled around the robot at least this far
 };
 
