@@ -1,5 +1,5 @@
 // The planned drive closed loop (talus sim --drive planned): the planners find the gap in
-// a wall they can pass and stop before one they cannot, get out of three of the classic
+// a wall they can pass and stop before one they cannot, get out of four of the classic
 // traps, and every run replays bit for bit without allocating after start-up.
 #include <gtest/gtest.h>
 
@@ -46,8 +46,9 @@ TEST_P(Trap, HuskyReachesTheGoal) {
 }
 
 // goal_behind: the goal behind the robot in a 3 m corridor; v_dead_end: a V-shaped dead
-// end on the straight line to the goal; cliff_beside: a 3 m drop 1.2 m from the goal.
-INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside"),
+// end on the straight line to the goal; cliff_beside: a 3 m drop 1.2 m from the goal;
+// pole_field: 250 poles 2-5 cm thin, 1.5 m apart, across the whole way.
+INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside", "pole_field"),
                          [](const auto& world) { return std::string(world.param); });
 
 class EveryRobot : public testing::TestWithParam<const char*> {};
