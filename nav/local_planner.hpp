@@ -114,9 +114,9 @@ class LocalPlanner {
   std::vector<std::uint8_t> remembers_;  // per cell: within the memory's reach
   std::vector<std::uint8_t> underneath_;  // per cell: within underneath_m of the robot
   // Per entry, when unseen now: kForgotten, kSureGround (the short range last saw its
-  // cell traversable at every heading, or it lies under the robot), kGround (the short range last saw it traversable,
-  // or the mid range saw ground there) or kObstacle (the short range last saw its cell
-  // lethal at every heading).
+  // cell traversable at every heading, or it lies under the robot), kGround (the short
+  // range last saw it traversable, or the mid range saw ground there) or kObstacle (the
+  // short range last saw its cell lethal at every heading).
   std::vector<std::uint8_t> remembered_;
   // What the short range last saw in the odometry frame, at its resolution: per cell, bit
   // h set where heading h (the odometry frame's) was lethal, bit 8 + h where it was
