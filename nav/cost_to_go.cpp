@@ -36,6 +36,10 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
   buckets_.assign(static_cast<std::size_t>(spread + 2 * steepest) + 2, kNone);
 }
 
+bool CostToGo::wall_at(const WallGrid& walls, std::int64_t u, std::int64_t v) const noexcept {
+  return walls.get({walls.lattice(centre_m(origin_[0] + u)), walls.lattice(centre_m(origin_[1] + v))}).cost == kCostLethal;
+}
+
 bool CostToGo::blocked(std::uint32_t cell) const noexcept {
   const std::uint16_t* steps = &step_[static_cast<std::size_t>(cell) * kAxes];
   return std::all_of(steps, steps + kAxes, [](std::uint16_t step) { return step == 0; });
@@ -71,7 +75,7 @@ std::uint16_t CostToGo::traversable_step(std::uint8_t cost) const noexcept {
   return static_cast<std::uint16_t>(std::lround((1 + config_.cost_weight * cost / kCostMaxTraversable) * kUnitsPerCell));
 }
 
-void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept {
+void CostToGo::overlay(const NearView& near, const CostGrid& costs, const WallGrid& walls, std::uint16_t unknown) noexcept {
   const Costmap& map = near.costmap;
   const double c = std::cos(map.pose.yaw_rad), s = std::sin(map.pose.yaw_rad);
   const std::size_t turn = headings_turned(map.pose.yaw_rad);  // costmap -> odometry frame
@@ -86,7 +90,6 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
       const double x = centre_m(origin_[0] + u) - map.pose.x_m, y = centre_m(origin_[1] + v) - map.pose.y_m;
       const double rx = c * x + s * y, ry = -s * x + c * y;  // the robot frame
       if (std::abs(rx) > inside || std::abs(ry) > inside) continue;
-      const bool blind = rx * rx + ry * ry <= config_.blind_radius_m * config_.blind_radius_m;
       // The fine cells under a 3 x 3 pattern across the mid cell, at every heading: the
       // best of them is the way through it (a gap the coarse footprint closes), and the
       // cell is blocked only where every one the short range saw is lethal.
@@ -114,7 +117,7 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, std::uint16_
           // of a crest: the coarse layer's step there came from grazing views and is no
           // better than unknown. Its negatives still block (a rim, seen from above).
           const CellCost seen = along(coarse, axis);
-          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0 && !blind) step = unknown;
+          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0 && !wall_at(walls, u, v)) step = unknown;
           continue;
         }
         step = best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};
@@ -141,9 +144,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       const bool trusted = within(u, v);
       // Beyond trusted_m only the long range's walls block (see the header).
       const bool far_wall = !trusted && worst_of(headings).cost == kCostLethal &&
-                            walls.get({walls.lattice(centre_m(origin_[0] + static_cast<std::int64_t>(u))),
-                                      walls.lattice(centre_m(origin_[1] + static_cast<std::int64_t>(v)))})
-                                    .cost == kCostLethal;
+                            wall_at(walls, static_cast<std::int64_t>(u), static_cast<std::int64_t>(v));
       for (std::size_t axis = 0; axis < kAxes; ++axis) {
         const CellCost c = along(headings, axis);
         std::uint16_t& step = step_[(v * side_ + u) * kAxes + axis];
@@ -159,7 +160,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       }
     }
   }
-  if (near != nullptr) overlay(*near, costs, unknown);
+  if (near != nullptr) overlay(*near, costs, walls, unknown);
   const std::uint32_t robot = cell_at(robot_x_m, robot_y_m);
   if (robot != kNone) {
     const auto reach = static_cast<std::int64_t>(std::ceil(config_.free_radius_m / resolution_m_));
@@ -170,7 +171,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
         if ((u - ru) * (u - ru) + (v - rv) * (v - rv) > reach * reach) continue;
         for (std::size_t axis = 0; axis < kAxes; ++axis) {
           std::uint16_t& step = step_[(static_cast<std::size_t>(v) * side_ + static_cast<std::size_t>(u)) * kAxes + axis];
-          if (step == 0) step = hardest;
+          if (step == 0 && !wall_at(walls, u, v)) step = hardest;
         }
       }
     }

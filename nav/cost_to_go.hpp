@@ -13,9 +13,9 @@
 //     cells under the mid cell (a gap the coarse footprint closes stays open), blocked
 //     where all it saw there is lethal. Where its view has no return (a shadow, the far
 //     side of a crest) the mid range's steps there came from grazing views and cost the
-//     unknown rate; its negatives still block. Within blind_radius_m, where the lidars
-//     see nothing of what is beside the robot, the mid range — which saw it coming —
-//     keeps its verdict (else a wall beside the robot opened onto the unseen rock behind);
+//     unknown rate; its negatives still block, and so do its steps where the long range
+//     sees a wall (beside the robot, where no beam of the short range's ring reached a
+//     tunnel's wall, the way led through it into the unseen rock behind);
 //   - the mid range, out to trusted_m from the robot: a lethal cell cannot be entered —
 //     unless roughness or slope alone made it lethal, which at these coarse cells and
 //     registered scans is as often the registration's noise as the ground's (the mine's
@@ -32,8 +32,9 @@
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only
 // way to a goal beyond the window, and the way round a tunnel that turns outside it. The
-// cells within free_radius_m of the robot are never lethal to it: the robot is there
-// already, and the short range, not this coarse layer, says whether it may move.
+// cells within free_radius_m of the robot are never lethal to it, unless the long range
+// sees a wall there: the robot is there already, and the short range, not this coarse
+// layer, says whether it may move.
 //
 // The search stops once it has settled the robot's cell and every cell the local planner
 // could reach from it (reach_m); what lies farther keeps an upper bound, which is all the
@@ -61,7 +62,6 @@ struct CostToGoConfig {
   double unknown_factor = 1.5;  // an unseen cell's cost per metre
   double free_radius_m = 1.0;
   double trusted_m = 10.0;  // farther from the robot, only the long range's walls block
-  double blind_radius_m = 2.0;  // the lidars see no ground this close (platform: from their mounts)
   double reach_m = 10.0;        // settled around the robot at least this far
 };
 
@@ -103,7 +103,9 @@ class CostToGo {
 
   // Where the short range has seen a cell, its verdict replaces the mid range's; where it
   // has not, the mid range's steps cost `unknown`.
-  void overlay(const NearView& near, const CostGrid& costs, std::uint16_t unknown) noexcept;
+  void overlay(const NearView& near, const CostGrid& costs, const WallGrid& walls, std::uint16_t unknown) noexcept;
+  // Whether the long range sees a wall at window cell (u, v).
+  bool wall_at(const WallGrid& walls, std::int64_t u, std::int64_t v) const noexcept;
   // The centre of lattice cell `lattice` along either axis.
   double centre_m(std::int64_t lattice) const noexcept;
   // The integer cost of entering a traversable cell of `cost` straight.

@@ -85,7 +85,6 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   c.mid_range.unknown_factor = r.required_in_range<double>(m, "unknown_factor", "mid_range_planner", 1.0, 100.0);
   c.mid_range.free_radius_m = r.required_in_range<double>(m, "free_radius_m", "mid_range_planner", 0.0, 10.0);
   c.mid_range.trusted_m = r.required_in_range<double>(m, "trusted_m", "mid_range_planner", 0.0, 1000.0);
-  c.mid_range.blind_radius_m = blind_radius_m(robot);
   c.mid_range.reach_m = p.max_length_m + 1.0;
 
   const YAML::Node t = r.map(r.root(), "tracking", "");

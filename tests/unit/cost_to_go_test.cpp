@@ -212,19 +212,19 @@ TEST(CostToGo, TheShortRangeJudgesWhatItSees) {
   EXPECT_GT(plan_with(near_costmap(0, kCostUnknown)), 40.0);
 }
 
-// A wall 1.5 m beside the robot, within the lidars' blind radius: the short range has no
-// return from it, which there says nothing of grazing views, so the mid range, which saw
-// the wall coming, keeps it shut — the rock behind it is unseen, and open at the unknown
-// rate, so a wall opened there led the way to the goal through the rock.
-TEST(CostToGo, WithinTheBlindRadiusTheMidRangeKeepsItsVerdict) {
+// A tunnel's wall 1.25 m beside the robot, where the short range's ring has no return
+// (its beams passed over it): no grazing view, as the long range sees a wall there, so the
+// mid range's steps stay shut — also within the free radius. Opened, they led the way to
+// the goal through the wall into the unseen rock behind.
+TEST(CostToGo, WhereTheLongRangeSeesAWallTheMidRangesStepsStayShut) {
   Field f;
-  f.fill(1.5, -25, 2.0, 25, kCostLethal);
+  f.fill(1.25, -25, 1.75, 25, kCostLethal);
   // The short range sees the wall, except within 2 m of the robot, where it sees nothing.
   Costmap blind = near_costmap(0, 0);
   for (std::size_t cy = 0; cy < 200; ++cy) {
     for (std::size_t cx = 0; cx < 200; ++cx) {
       const double x = (static_cast<double>(cx) + 0.5) * 0.1 - 10, y = (static_cast<double>(cy) + 0.5) * 0.1 - 10;
-      const bool wall = x + 0.125 >= 1.5 && x + 0.125 < 2.0;
+      const bool wall = x + 0.125 >= 1.25 && x + 0.125 < 1.75;
       const CellCost seen = std::hypot(x, y) < 2.0 ? CellCost{kCostUnknown, 0}
                             : wall                  ? CellCost{kCostLethal, kReasonStep}
                                                     : CellCost{0, 0};
@@ -233,15 +233,15 @@ TEST(CostToGo, WithinTheBlindRadiusTheMidRangeKeepsItsVerdict) {
   }
   const CostToGo::NearView near{blind, 200, 0.1};
   CostToGoConfig c = config();
-  c.blind_radius_m = 2.0;
+  c.free_radius_m = 1.5;  // reaching across the wall
   CostToGo planner(c, kSide, kRes);
-  planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
-  EXPECT_GT(planner.at(0.125, 0.125), 40.0);  // out of the window and round
   // Taken for a grazing view, the wall's unseen part costs the unknown rate.
-  c.blind_radius_m = 0.0;
-  CostToGo seeing(c, kSide, kRes);
-  seeing.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
-  EXPECT_NEAR(seeing.at(0.125, 0.125), 10.0 + 0.5 * 0.5, 1e-9);
+  planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_NEAR(planner.at(0.125, 0.125), 10.0 + 0.5 * 0.5, 1e-9);
+  // With the long range's wall there (its 1 m cells from x = 1 to 2): out of the window and round.
+  for (auto iy = f.walls.lattice(-25.0); iy < f.walls.lattice(25.0); ++iy) f.walls.at({1, iy}) = CellCost{kCostLethal, kReasonStep};
+  planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
+  EXPECT_GT(planner.at(0.125, 0.125), 40.0);
 }
 
 // A step across the way 15 m out, two cells thick: beyond trusted_m (10 m) of the robot
