@@ -17,9 +17,9 @@ using talus::testing::test_world;
 // The wall spans the world. The cost to go leads round it through the unknown beyond the
 // window, so the robot looks for a way along the wall — and must not take the world's
 // edge, a drop the lidar sees no ground beyond, for one (the settled costmap calls the
-// last cells before such a rim traversable: issue 4's rim misses). The robots that turn
-// on the spot; the X-Maxx circles before the wall at up to 4 m/s, in circles tight enough
-// that the simulator's stuck detector calls it stuck (35 s).
+// last cells before such a rim traversable: issue 4's rim misses). For the robots that
+// turn on the spot: the X-Maxx circles before the wall at up to 4 m/s, in circles tight
+// enough that the simulator's stuck detector calls it stuck (35 s).
 class TurnsOnTheSpot : public testing::TestWithParam<const char*> {};
 
 TEST_P(TurnsOnTheSpot, StopsBeforeAWallAcrossTheWayAndOffTheWorldsEdge) {
@@ -34,6 +34,9 @@ TEST_P(TurnsOnTheSpot, StopsBeforeAWallAcrossTheWayAndOffTheWorldsEdge) {
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
+
+INSTANTIATE_TEST_SUITE_P(PlannedDrive, TurnsOnTheSpot, testing::Values("husky", "telemax", "spot"),
+                         [](const auto& robot) { return std::string(robot.param); });
 
 // The traps where local planners are known to fail, for the Husky: each world's goal
 // reached with no critical failure, within its time limit.
@@ -55,9 +58,6 @@ TEST_P(Trap, HuskyReachesTheGoal) {
 // pole_field: 250 poles 2-5 cm thin, 1.5 m apart, across the whole way.
 INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside", "pole_field"),
                          [](const auto& world) { return std::string(world.param); });
-
-INSTANTIATE_TEST_SUITE_P(PlannedDrive, TurnsOnTheSpot, testing::Values("husky", "telemax", "spot"),
-                         [](const auto& robot) { return std::string(robot.param); });
 
 class EveryRobot : public testing::TestWithParam<const char*> {};
 
