@@ -82,3 +82,34 @@ tracking:                    # following the chosen primitive (nav/primitive_tra
   k_turn: 1.0
   k_cross_lateral: 1.0
   max_age_s: 0.6             # an older plan is not followed: stop
+
+recovery:                    # the health monitor's policy (nav/health_monitor.hpp)
+  nothing_safe_s: 1.5        # trouble: nothing safe this long ...
+  no_route_s: 3.0            # ... no way from the robot's place this long ...
+  progress_window_s: 3.0     # ... or over this window, told to move at least
+  min_commanded_m: 0.5       #   this far, the robot moved less than
+  progress_fraction: 0.25    #   this share of it (the simulator calls 10 % over 5 s stuck)
+  reset_after_m: 5.0         # this much travel in nominal driving resets the ladders
+  trail_spacing_m: 0.25      # the trail the robot came by: a pose this far apart ...
+  trail_poses: 400           # ... this many (100 m)
+  clear_rebuild_s: 1.0       # clear maps: held still this long while fresh scans come in
+  backtrack_m: 2.0           # backtrack: this far back along the trail ...
+  arrive_m: 0.3              # ... to within this
+  clearance_drive_m: 2.0     # max clearance: this far along the clearest bearing ...
+  clearance_sector_deg: 20   # ... a bearing as clear as its sector of ± this
+  wall_follow_m: 4.0         # wall follow: this far along the nearest wall ...
+  wall_distance_m: 0.5       # ... this far from it (lethal cells count the footprint already)
+  time_limit_s: {clear_maps: 5, backtrack: 15, max_clearance: 10, wall_follow: 20}
+  ladder:                    # per trouble, the behaviours in turn; spent, the robot stops safely
+    nothing_safe:
+      - {recovery: clear_maps, tries: 1}
+      - {recovery: backtrack, tries: 2}
+      - {recovery: max_clearance, tries: 1}
+      - {recovery: wall_follow, tries: 1}
+    no_progress:
+      - {recovery: backtrack, tries: 2}
+      - {recovery: max_clearance, tries: 1}
+      - {recovery: wall_follow, tries: 1}
+    no_route:
+      - {recovery: clear_maps, tries: 1}
+      - {recovery: wall_follow, tries: 2}

@@ -54,18 +54,24 @@ tasks:
     offset: 3
     budget_us: 2000        # 1.0-1.2 ms (bench_planning, and in the mine)
     order: 5
+  - name: health_monitor   # judges each plan: trouble, recovery, safe stop (nav/health_monitor.hpp)
+    group: sensing
+    divisor: 5
+    offset: 3
+    budget_us: 200
+    order: 6
   - name: mid_range        # the window settled coarsely into the 50 m grid, at 2 Hz
     group: sensing
     divisor: 25
     offset: 4
     budget_us: 16000       # the VLP-16 mine: 14 ms median, 20 ms at the 99th percentile
-    order: 6
+    order: 7
   - name: mid_range_planner  # the cost to go toward the route's waypoint, at 2 Hz, in an
     group: sensing           # instance of its own (mid_range fills its)
     divisor: 25
     offset: 9
     budget_us: 8000
-    order: 7
+    order: 8
   - name: drive            # the body velocity to drive at (50 Hz): the plan tracked
     group: control
     divisor: 2

@@ -51,6 +51,7 @@
 
 #include "nav/cell_cost.hpp"
 #include "nav/planar_motion.hpp"
+#include "nav/progress_field.hpp"
 #include "nav/rolling_grid.hpp"
 #include "nav/settling.hpp"
 #include "nav/short_range_layer.hpp"
@@ -65,7 +66,7 @@ struct CostToGoConfig {
   double reach_m = 10.0;        // settled around the robot at least this far
 };
 
-class CostToGo {
+class CostToGo final : public ProgressField {
  public:
   using CostGrid = RollingGrid<std::array<CellCost, kHeadings>, 2>;
   using WallGrid = RollingGrid<CellCost, 2>;  // the long range's (long_range_layer.hpp)
@@ -87,7 +88,7 @@ class CostToGo {
   // The cost to go in metres of easy ground, bilinear between cell centres; in a cell no
   // way leads to, from the best cell within two that one does; +infinity where none does
   // or outside the window.
-  double at(double x_m, double y_m) const noexcept;
+  double at(double x_m, double y_m) const noexcept override;
   // The plan: from (x_m, y_m) down the gradient, a point a cell, until the goal or the
   // window's edge, at most out.size() points. Returns how many.
   std::size_t path(double x_m, double y_m, std::span<Pose2D> out) const noexcept;

@@ -101,6 +101,7 @@ const char* to_string(LocalPlanStatus status) noexcept {
     case LocalPlanStatus::kMoving: return "moving";
     case LocalPlanStatus::kNothingSafe: return "nothing safe";
     case LocalPlanStatus::kNoRoute: return "no route";
+    case LocalPlanStatus::kHeld: return "held";
   }
   return "?";
 }
@@ -200,13 +201,13 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
   chamfer(rim_, side);
 }
 
-LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
+LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const ProgressField& to_go,
                                const Twist2D& current) noexcept {
   prepare(costmap, mid_range);
   return score(costmap, to_go, current);
 }
 
-LocalPlan LocalPlanner::score(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) const noexcept {
+LocalPlan LocalPlanner::score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& current) const noexcept {
   LocalPlan plan;
   plan.origin = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
   plan.stamp_ns = costmap.pose.stamp_ns;
@@ -216,6 +217,7 @@ LocalPlan LocalPlanner::score(const Costmap& costmap, const CostToGo& to_go, con
   plan.status = LocalPlanStatus::kNothingSafe;
 
   const MotionPrimitiveConfig& limits = library_.config();
+  const bool penalise_reversing = to_go.penalises_reversing();
   const double reachable_change = limits.max_accel_mps2 * limits.first_s + 1e-9;
   const double wanted_clearance = std::max(1e-9, config_.clearance_m / limits.resolution_m * kStraight);
   const std::size_t continuations = library_.continuations();
@@ -236,7 +238,7 @@ LocalPlan LocalPlanner::score(const Costmap& costmap, const CostToGo& to_go, con
     SweepTotals head;
     if (!walk(library_.first_sweep(f), view, head)) continue;
     const double steering = config_.smoothness_weight * std::abs(first.yaw_rate_radps - current.yaw_rate_radps) +
-                            (first.speed_mps < 0 ? config_.reverse_weight : 0.0);
+                            (first.speed_mps < 0 && penalise_reversing ? config_.reverse_weight : 0.0);
     std::uint32_t safe = 0, best_k = 0;
     double best_score = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < continuations; ++k) {

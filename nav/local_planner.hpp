@@ -32,12 +32,13 @@
 // under part of it) is not trusted on its own: between a single scan's rings it looks the
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
 // second:
-//   progress   — how fast it brings the robot down the mid-range cost to go (cost_to_go.hpp)
+//   progress   — how fast it brings the robot down the progress field: the mid-range cost
+//                to go (cost_to_go.hpp), or a recovery behaviour's (recovery_fields.hpp)
 //   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
 //   − clearance — up to clearance_weight as its sweep comes closer than clearance_m to a
 //                 lethal cell (the settling counted the footprint; this is margin);
 //   − smoothness — per rad/s of yaw rate away from the current command, and a penalty for
-//                  backing up;
+//                  backing up unless the field is for backing out;
 // and a first motion's value is its best continuation's score plus safe_weight times the
 // share of its continuations that are safe. First motions the platform cannot reach from
 // the current speed within the first motion (max_accel_mps2) are not considered, nor those
@@ -55,6 +56,7 @@
 #include "nav/cost_to_go.hpp"
 #include "nav/motion_primitives.hpp"
 #include "nav/planar_motion.hpp"
+#include "nav/progress_field.hpp"
 #include "nav/rolling_grid.hpp"
 #include "nav/short_range_layer.hpp"
 
@@ -74,7 +76,8 @@ struct LocalPlannerConfig {
   double safe_weight = 0.2;
 };
 
-enum class LocalPlanStatus : std::uint8_t { kMoving = 0, kNothingSafe = 1, kNoRoute = 2 };
+// kHeld: the health monitor holds the robot still (rebuilding the maps, or a safe stop).
+enum class LocalPlanStatus : std::uint8_t { kMoving = 0, kNothingSafe = 1, kNoRoute = 2, kHeld = 3 };
 const char* to_string(LocalPlanStatus status) noexcept;
 
 struct LocalPlan {
@@ -95,15 +98,18 @@ class LocalPlanner {
   LocalPlanner(const MotionPrimitiveLibrary& library, const LocalPlannerConfig& config);
 
   // `costmap`: the fused short-range costmap (the library's grid); `mid_range`: the
-  // mid-range grid and `to_go` the cost to go over it, both in the odometry frame the
+  // mid-range grid and `to_go` the field to make progress on, both in the odometry frame the
   // costmap's pose is given in; `current`: the command now.
-  LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const CostToGo& to_go,
+  // Forgets what the short range saw (a recovery rebuilds the maps from fresh scans).
+  void forget() noexcept { last_seen_.forget(); }
+
+  LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const ProgressField& to_go,
                    const Twist2D& current) noexcept;
 
   // select()'s two halves, apart for the benchmark: what it derives from the costmaps
   // once (the distance transforms, the mid range's memory), then the primitives scored.
   void prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept;
-  LocalPlan score(const Costmap& costmap, const CostToGo& to_go, const Twist2D& current) const noexcept;
+  LocalPlan score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& current) const noexcept;
 
  private:
   const MotionPrimitiveLibrary& library_;

@@ -144,6 +144,12 @@ void LongRangeLayer::walk(const double (&a)[3], const double (&b)[3], bool from_
   }
 }
 
+void LongRangeLayer::clear() noexcept {
+  volume_.forget();
+  walls_.forget();
+  std::fill(dirty_.begin(), dirty_.end(), 0);
+}
+
 void LongRangeLayer::project() noexcept {
   const std::size_t high = volume_.sides()[0];
   const std::size_t columns = volume_.sides()[1] * volume_.sides()[2];

@@ -73,6 +73,9 @@ class LongRangeLayer {
   // have touched since the last projection are looked at again.
   void project() noexcept;
 
+  // Forgets the volume and the walls (a recovery rebuilds from fresh scans).
+  void clear() noexcept;
+
   const Volume& volume() const noexcept { return volume_; }
   const Walls& walls() const noexcept { return walls_; }
   // The voxel holding a point of the odometry frame (an unobserved one outside).

@@ -31,6 +31,11 @@ void MidRangeLayer::add_scan(std::span<const LabelledPoint> points, const Costma
   filled_ = std::min(filled_ + 1, window_.size());
 }
 
+void MidRangeLayer::clear() noexcept {
+  filled_ = 0;
+  grid_.forget();
+}
+
 void MidRangeLayer::update() noexcept {
   if (filled_ == 0) return;
   // The settler's grid is centred on the lattice corner nearest the robot, so that its

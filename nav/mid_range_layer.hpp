@@ -43,6 +43,8 @@ class MidRangeLayer {
   void update() noexcept;
 
   const Grid& grid() const noexcept { return grid_; }
+  // Forgets the window's scans and the grid (a recovery rebuilds from fresh scans).
+  void clear() noexcept;
   // The cell's worst heading (see Costmap::worst), UNKNOWN outside the grid.
   CellCost worst(double x_m, double y_m) const noexcept;
   const CostmapPose& pose() const noexcept { return latest_; }

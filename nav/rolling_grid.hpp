@@ -91,6 +91,9 @@ class RollingGrid {
     origin_ = origin;
   }
   // Centres the window on a point (metres, one per axis).
+  // Every cell back to the empty value, where the window is.
+  void forget() noexcept { std::fill(cells_.begin(), cells_.end(), empty_); }
+
   void centre_on(const std::array<double, D>& p) noexcept {
     Index origin{};
     for (std::size_t d = 0; d < D; ++d) origin[d] = lattice(p[d]) - static_cast<std::int64_t>(sides_[d] / 2);

@@ -59,6 +59,8 @@ class ShortRangeLayer {
   void update(std::span<const P> points, const CostmapPose& pose) noexcept;
 
   std::size_t size() const noexcept { return filled_; }
+  // Forgets every costmap (a recovery rebuilds from fresh scans); size() is 0 until the next.
+  void clear() noexcept { filled_ = 0; }
   // The ring fused at the latest costmap's pose (its sequence and pose): every cell at
   // every heading from the newest costmap that saw it.
   const Costmap& fused() const noexcept { return fused_; }

@@ -26,6 +26,7 @@ class LongRangeTask final : public rt::Task {
                 const LidarIngestTask& lidars, drivers::SensorMotion& base_motion);
   void step(const rt::TaskContext& context) override;
   const nav::LongRangeLayer& layer() const noexcept { return layer_; }
+  void clear() noexcept { layer_.clear(); }  // a recovery rebuilds the maps
   rt::RecordedChannel<LongRangeSummary>& output() noexcept { return output_; }
 
  private:

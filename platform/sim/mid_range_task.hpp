@@ -35,6 +35,7 @@ class MidRangeTask final : public rt::Task {
   MidRangeTask(rt::Journal& journal, const nav::MidRangeConfig& config, const ShortRangeTask& short_range);
   void step(const rt::TaskContext& context) override;
   const nav::MidRangeLayer& layer() const noexcept { return layer_; }
+  void clear() noexcept { layer_.clear(); }  // a recovery rebuilds the maps
   MidRangeScansTask& scans() noexcept { return scans_; }
   rt::RecordedChannel<MidRangeSummary>& output() noexcept { return output_; }
 

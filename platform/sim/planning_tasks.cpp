@@ -42,11 +42,25 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
     next_sequence_ = costmap.sequence + 1;
     route_.advance(costmap.pose.x_m, costmap.pose.y_m);
     state_.waypoint = static_cast<std::uint32_t>(route_.reached());
+    const nav::HealthDecision nominal{};
+    const nav::HealthDecision& decision = decision_ != nullptr ? *decision_ : nominal;
+    state_.mode = decision.mode;
+    state_.behaviour = decision.behaviour;
     if (route_.done()) {
       state_.plan = {};
+    } else if (decision.hold) {
+      state_.plan = {};
+      state_.plan.status = nav::LocalPlanStatus::kHeld;
+      state_.plan.stamp_ns = costmap.pose.stamp_ns;
+      state_.plan.costmap_sequence = costmap.sequence;
     } else {
-      state_.plan = planner_.select(costmap, mid_range_.layer().grid(), mid_range_planner_.cost_to_go(),
-                                    state_.plan.twist);
+      const nav::RecoveryField recovery(decision.goal);
+      // Clearing the maps changes what the robot sees, not where it goes.
+      const bool moving_recovery = decision.mode == nav::NavMode::kRecovering && decision.behaviour != nav::Recovery::kClearMaps;
+      const nav::ProgressField& field = moving_recovery
+                                            ? static_cast<const nav::ProgressField&>(recovery)
+                                            : mid_range_planner_.cost_to_go();
+      state_.plan = planner_.select(costmap, mid_range_.layer().grid(), field, state_.plan.twist);
       ++state_.plans;
       if (state_.plan.status == nav::LocalPlanStatus::kNothingSafe) ++state_.nothing_safe;
       if (state_.plan.status == nav::LocalPlanStatus::kNoRoute) ++state_.no_route;
@@ -66,7 +80,8 @@ void TrackingTask::step(const rt::TaskContext& context) {
   DriveState state{0, 0, 0, 0, 0};
   if (plan_.read(context, plan)) {
     state.route_point = plan.waypoint;
-    state.done = plan.waypoints > 0 && plan.waypoint == plan.waypoints ? 1u : 0u;
+    // A safe stop is for good: the mission is over, the route not driven.
+    state.done = (plan.waypoints > 0 && plan.waypoint == plan.waypoints) || plan.mode == nav::NavMode::kSafeStop ? 1u : 0u;
     if (state.done == 0 && pose_.read(context, pose) && pose.source != 0) {
       const nav::Twist2D t = tracker_.command(plan.plan, {pose.x_m, pose.y_m, pose.yaw_rad}, context.time_ns);
       state.speed_mps = t.speed_mps;

@@ -5,13 +5,16 @@
 //     where it saw and the long range's walls (nav/cost_to_go.hpp);
 //   local_planner — after short_range, at the scans' rate: advances the route, then picks
 //     a primitive on the latest fused costmap (nav/local_planner.hpp), from the first
-//     motion it chose last (what the robot is doing, as far as the plan goes);
+//     motion it chose last (what the robot is doing, as far as the plan goes), toward the
+//     cost to go — or, while the health monitor recovers, toward its behaviour's field,
+//     and not at all while it holds the robot (health_monitor_task.hpp);
 // both in the sensing group, reading the layers and each other straight down its chain;
 // and the planned drive task, `drive` in the control group, which tracks the plan
 // (nav/primitive_tracker.hpp).
 #include <cstdint>
 
 #include "nav/cost_to_go.hpp"
+#include "nav/health_monitor.hpp"
 #include "nav/local_planner.hpp"
 #include "nav/motion_primitives.hpp"
 #include "nav/primitive_tracker.hpp"
@@ -28,6 +31,9 @@ struct PlanState {
   nav::LocalPlan plan;
   std::uint32_t waypoint = 0;  // the one driven to; == waypoints once all are reached
   std::uint32_t waypoints = 0;
+  nav::NavMode mode = nav::NavMode::kNominal;  // the health monitor's, which the plan followed
+  nav::Recovery behaviour = nav::Recovery::kNone;
+  std::uint8_t reserved[6] = {};
   std::uint64_t plans = 0, nothing_safe = 0, no_route = 0;  // so far, and how many said so
 };
 
@@ -54,6 +60,10 @@ class LocalPlannerTask final : public rt::Task {
   void step(const rt::TaskContext& context) override;
   rt::RecordedChannel<PlanState>& output() noexcept { return output_; }
   const PlanState& state() const noexcept { return state_; }
+  // The health monitor, built after this task; until attached, the plan is nominal.
+  void attach(const nav::HealthDecision& decision) noexcept { decision_ = &decision; }
+  // Forgets what the planner remembers of the short range (a recovery clears the maps).
+  void forget() noexcept { planner_.forget(); }
 
  private:
   nav::LocalPlanner planner_;
@@ -62,6 +72,7 @@ class LocalPlannerTask final : public rt::Task {
   const MidRangePlannerTask& mid_range_planner_;
   nav::WaypointRoute& route_;
   std::uint64_t next_sequence_ = 0;  // the first fused costmap not yet planned on
+  const nav::HealthDecision* decision_ = nullptr;
   PlanState state_{};
   rt::RecordedChannel<PlanState> output_;
 };

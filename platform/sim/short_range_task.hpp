@@ -27,6 +27,7 @@ class ShortRangeTask final : public rt::Task {
                  drivers::SensorMotion& base_motion);
   void step(const rt::TaskContext& context) override;
   const nav::ShortRangeLayer& layer() const noexcept { return layer_; }
+  void clear() noexcept { layer_.clear(); }  // a recovery rebuilds the maps
   rt::RecordedChannel<ShortRangeSummary>& output() noexcept { return output_; }
 
  private:

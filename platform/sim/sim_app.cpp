@@ -7,6 +7,7 @@
 
 #include "platform/config/navigation_config.hpp"
 #include "platform/config/planning_config.hpp"
+#include "platform/config/recovery_config.hpp"
 #include "platform/sim/costmap_render.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
@@ -61,7 +62,7 @@ const std::vector<std::string>& SimApp::task_names() {
   static const std::vector<std::string> names = {"odometry_ingest", "lidar_ingest",      "short_range",
                                                  "mid_range_scans", "long_range",        "local_planner",
                                                  "mid_range",       "mid_range_planner", "drive",
-                                                 "can_control",     rt::HealthTask::kName};
+                                                 "can_control",     rt::HealthTask::kName, HealthMonitorTask::kName};
   return names;
 }
 
@@ -89,6 +90,11 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   require_one_thread(schedule_, table.file, "short_range", "local_planner");
   require_one_thread(schedule_, table.file, "mid_range", "mid_range_planner");
   require_one_thread(schedule_, table.file, "mid_range_planner", "local_planner");
+  // The health monitor judges each plan on its costmap, and clears the layers it reads.
+  require_chain(schedule_, table.file, "local_planner", HealthMonitorTask::kName);
+  for (const char* layer : {"short_range", "mid_range_scans", "mid_range", "long_range"}) {
+    require_one_thread(schedule_, table.file, layer, HealthMonitorTask::kName);
+  }
   if (schedule_.tasks[*schedule_.find_task("drive")].group != schedule_.tasks[*schedule_.find_task("can_control")].group) {
     throw ConfigException({{table.file, 0}, "tasks.can_control",
                            "commands the drives as drive does: both must be in one rate group, which the simulator "
@@ -141,12 +147,16 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                   live ? platform_->can_received() : nullptr,
                                                   live ? platform_->can_transmit() : nullptr);
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
+  health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
+                                                        *short_range_, *mid_range_, *long_range_, *local_planner_,
+                                                        health_->report());
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
   local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
+  health_->report().let().reserve(rt::let_depth(schedule_, rt::HealthTask::kName, {HealthMonitorTask::kName}));
 
   executive_ = std::make_unique<rt::Executive>(
       schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
@@ -159,7 +169,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                      {"mid_range_planner", mid_range_planner_.get()},
                                                      {"drive", drive_.get()},
                                                      {"can_control", can_control_.get()},
-                                                     {rt::HealthTask::kName, health_.get()}}));
+                                                     {rt::HealthTask::kName, health_.get()},
+                                                     {HealthMonitorTask::kName, health_monitor_.get()}}));
   health_->attach(*executive_);
   can_control_->attach(*executive_, *schedule_.find_task("can_control"));
 }
@@ -215,6 +226,7 @@ std::string SimApp::summary_fields() const {
   const RobotSim& robot = platform_->robot();
   const double km = robot.distance_m() / 1000.0;
   const std::size_t failures = robot.failures().size();
+  const std::uint32_t recoveries = health_monitor_->decision().recoveries;
   std::uint64_t lidar_scans = 0, lidar_malformed = 0, lidar_dim = 0;
   for (std::size_t unit = 0; unit < lidar_->lidars(); ++unit) {
     lidar_scans += lidar_->health(unit).scans;
@@ -224,16 +236,16 @@ std::string SimApp::summary_fields() const {
   char buffer[1024];
   std::snprintf(buffer, sizeof buffer,
                 ",\n  \"goal_reached\": %s,\n  \"goals_reached\": %zu,\n  \"goals\": %zu,\n  \"distance_m\": %.3f,"
-                "\n  \"avg_speed_mps\": %.3f,\n  \"max_speed_mps\": %.3f,\n  \"recoveries\": 0,"
-                "\n  \"recoveries_per_km\": 0.0,\n  \"critical_failures\": %zu,\n  \"critical_failures_per_km\": %.3f,"
+                "\n  \"avg_speed_mps\": %.3f,\n  \"max_speed_mps\": %.3f,\n  \"recoveries\": %" PRIu32 ","
+                "\n  \"recoveries_per_km\": %.3f,\n  \"critical_failures\": %zu,\n  \"critical_failures_per_km\": %.3f,"
                 "\n  \"lidar_scans\": %" PRIu64 ",\n  \"lidar_malformed_packets\": %" PRIu64
                 ",\n  \"odometry_malformed_datagrams\": %" PRIu64 ",\n  \"device_queue_drops\": %" PRIu64
                 ",\n  \"lidar_dust_returns\": %" PRIu64 ",\n  \"lidar_dim_returns_dropped\": %" PRIu64,
                 platform_->goals_reached() == world_info_.goals.size() ? "true" : "false", platform_->goals_reached(),
                 world_info_.goals.size(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
-                robot.max_speed_reached_mps(), failures, km > 0 ? static_cast<double>(failures) / km : 0.0,
-                lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
+                robot.max_speed_reached_mps(), recoveries, km > 0 ? recoveries / km : 0.0, failures,
+                km > 0 ? static_cast<double>(failures) / km : 0.0, lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
                 platform_->dust_returns(), lidar_dim);
   text += buffer;
   if (const auto* master = can_control_->master()) {
@@ -260,6 +272,25 @@ std::string SimApp::summary_fields() const {
                 scripted_ ? "scripted" : "planned", plans.plans, plans.nothing_safe, plans.no_route,
                 primitives_->primitives());
   text += buffer;
+  // The health monitor: what troubled it, what it tried, how that went, and a safe stop.
+  const nav::HealthDecision& health = health_monitor_->decision();
+  text += ",\n  \"troubles\": {";
+  for (std::size_t t = 1; t <= nav::kTroubles; ++t) {
+    text += std::string(t > 1 ? ", " : "") + "\"" + nav::to_string(static_cast<nav::Trouble>(t)) +
+            "\": " + std::to_string(health.troubles[t - 1]);
+  }
+  text += "},\n  \"recoveries_started\": {";
+  for (std::size_t b = 1; b <= nav::kRecoveries; ++b) {
+    text += std::string(b > 1 ? ", " : "") + "\"" + nav::to_string(static_cast<nav::Recovery>(b)) +
+            "\": " + std::to_string(health.started[b - 1]);
+  }
+  std::snprintf(buffer, sizeof buffer,
+                "},\n  \"recoveries_succeeded\": %" PRIu32 ",\n  \"recoveries_failed\": %" PRIu32
+                ",\n  \"safe_stop\": %s,\n  \"safe_stop_reason\": %s,\n  \"safe_stop_time_s\": %.2f",
+                health.succeeded, health.failed, health.mode == nav::NavMode::kSafeStop ? "true" : "false",
+                json_string(nav::to_string(health.stop)).c_str(),
+                health.mode == nav::NavMode::kSafeStop ? static_cast<double>(health.since_ns) * 1e-9 : 0.0);
+  text += buffer;
   text += ",\n  \"failures\": [";
   for (std::size_t i = 0; i < failures; ++i) {
     const Failure& f = robot.failures()[i];
@@ -280,7 +311,8 @@ std::string SimApp::report() const {
                 "%5.1f  goals %zu/%zu\n",
                 robot_.name.c_str(), world_info_.name.c_str(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
-                robot.max_speed_reached_mps(), 0.0, km > 0 ? static_cast<double>(robot.failures().size()) / km : 0.0,
+                robot.max_speed_reached_mps(), km > 0 ? health_monitor_->decision().recoveries / km : 0.0,
+                km > 0 ? static_cast<double>(robot.failures().size()) / km : 0.0,
                 platform_->goals_reached(), world_info_.goals.size());
   std::string text = line;
   for (const Failure& f : robot.failures()) {

@@ -17,6 +17,7 @@
 #include "platform/sim/sim_config.hpp"
 #include "platform/sim/sim_platform.hpp"
 #include "platform/sim/world.hpp"
+#include "platform/sim/health_monitor_task.hpp"
 #include "rt/health_task.hpp"
 
 namespace talus::platform::sim {
@@ -64,6 +65,7 @@ class SimApp final : public Application {
   bool scripted_ = false;
   std::unique_ptr<CanControlTask> can_control_;
   std::unique_ptr<rt::HealthTask> health_;
+  std::unique_ptr<HealthMonitorTask> health_monitor_;
   std::unique_ptr<rt::Executive> executive_;
   bool realtime_ = false;
 };

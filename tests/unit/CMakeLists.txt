@@ -35,6 +35,8 @@ talus_test(route_follower_test SOURCES route_follower_test.cpp LIBS talus_nav)
 talus_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS talus_nav)
 talus_test(cost_to_go_test SOURCES cost_to_go_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(local_planner_test SOURCES local_planner_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
+talus_test(recovery_test SOURCES recovery_test.cpp LIBS talus_nav)
+talus_test(health_monitor_test SOURCES health_monitor_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 # Closed loop in planned mode: minutes under AddressSanitizer, and the planners' tasks run
 # under it anyway in every scripted mission of sim_scenario_test.
 talus_test(planned_drive_test SOURCES planned_drive_test.cpp LIBS talus_platform LABELS no-sanitizer)

@@ -1,0 +1,239 @@
+#include "nav/health_monitor.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "nav/clearance_scan.hpp"
+
+namespace talus::nav {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+double seconds(std::int64_t ns) { return static_cast<double>(ns) / kNsPerS; }
+
+// How many bearings the max-clearance recovery looks along: 5° apart.
+constexpr std::size_t kClearanceBearings = 72;
+
+}  // namespace
+
+const char* to_string(NavMode mode) noexcept {
+  switch (mode) {
+    case NavMode::kNominal: return "nominal";
+    case NavMode::kRecovering: return "recovering";
+    case NavMode::kSafeStop: return "safe stop";
+  }
+  return "?";
+}
+
+const char* to_string(StopReason reason) noexcept {
+  switch (reason) {
+    case StopReason::kNone: return "none";
+    case StopReason::kLadderSpent: return "every recovery tried";
+    case StopReason::kTaskHealth: return "task health";
+  }
+  return "?";
+}
+
+HealthMonitor::HealthMonitor(const HealthMonitorConfig& config)
+    : config_(config), ladder_(config.ladders), trail_(config.trail_poses, config.trail_spacing_m) {}
+
+const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
+  const double dt_s = last_time_ns_ > 0 ? seconds(in.time_ns - last_time_ns_) : 0.0;
+  last_time_ns_ = in.time_ns;
+  commanded_m_ += std::hypot(in.commanded.speed_mps, in.commanded.lateral_mps) * dt_s;
+  if (in.has_pose) {
+    if (has_last_pose_) travelled_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+    last_pose_ = in.pose;
+    has_last_pose_ = true;
+  }
+  if (decision_.mode == NavMode::kSafeStop) return decision_;
+  if (in.tasks_at_safe_stop) {
+    decision_.mode = NavMode::kSafeStop;
+    decision_.stop = StopReason::kTaskHealth;
+    decision_.behaviour = Recovery::kNone;
+    decision_.hold = true;
+    decision_.since_ns = in.time_ns;
+    return decision_;
+  }
+  if (in.route_done || !in.has_pose) return decision_;
+
+  if (decision_.mode == NavMode::kNominal) {
+    trail_.record(in.pose);
+    if (travelled_m_ >= config_.reset_after_m) ladder_.reset();
+    const Trouble now = trouble(in);
+    if (now != Trouble::kNone) {
+      ++decision_.troubles[static_cast<std::size_t>(now) - 1];
+      start(now, in);
+    }
+    return decision_;
+  }
+  const int verdict = judge(in);
+  if (verdict != 0) end(verdict > 0, in);
+  return decision_;
+}
+
+Trouble HealthMonitor::trouble(const HealthInput& in) noexcept {
+  const auto held_for = [&](std::int64_t& since, bool now, double limit_s) {
+    if (!now) {
+      since = -1;
+      return false;
+    }
+    if (since < 0) since = in.time_ns;
+    return seconds(in.time_ns - since) >= limit_s;
+  };
+  if (held_for(unsafe_since_ns_, in.plan == LocalPlanStatus::kNothingSafe, config_.nothing_safe_s)) {
+    return Trouble::kNothingSafe;
+  }
+  if (held_for(no_route_since_ns_, in.plan == LocalPlanStatus::kNoRoute, config_.no_route_s)) return Trouble::kNoRoute;
+
+  // The progress window: a sample every 1/(kSamples - 1) of it, the oldest at least a
+  // window old once the ring has filled.
+  const auto spacing_ns = static_cast<std::int64_t>(config_.progress_window_s * kNsPerS / (kSamples - 1));
+  if (samples_held_ == 0 || in.time_ns - samples_[newest_sample_].time_ns >= spacing_ns) {
+    newest_sample_ = (newest_sample_ + 1) % kSamples;
+    samples_[newest_sample_] = {in.time_ns, commanded_m_, in.pose};
+    if (samples_held_ < kSamples) ++samples_held_;
+  }
+  const Sample& oldest = samples_[(newest_sample_ + kSamples - samples_held_ + 1) % kSamples];
+  if (seconds(in.time_ns - oldest.time_ns) < config_.progress_window_s) return Trouble::kNone;
+  const double commanded = commanded_m_ - oldest.commanded_m;
+  const double moved = std::hypot(in.pose.x_m - oldest.pose.x_m, in.pose.y_m - oldest.pose.y_m);
+  if (commanded >= config_.min_commanded_m && moved < config_.progress_fraction * commanded) return Trouble::kNoProgress;
+  return Trouble::kNone;
+}
+
+void HealthMonitor::start(Trouble trouble, const HealthInput& in) noexcept {
+  const Recovery next = ladder_.next(trouble);
+  decision_.trouble = trouble;
+  decision_.since_ns = in.time_ns;
+  restart_watch();
+  if (next == Recovery::kNone) {
+    decision_.mode = NavMode::kSafeStop;
+    decision_.stop = StopReason::kLadderSpent;
+    decision_.behaviour = Recovery::kNone;
+    decision_.hold = true;
+    return;
+  }
+  decision_.mode = NavMode::kRecovering;
+  decision_.behaviour = next;
+  ++decision_.recoveries;
+  ++decision_.started[static_cast<std::size_t>(next) - 1];
+  started_at_ = in.pose;
+  travelled_m_ = 0;
+  bool ready = true;
+  switch (next) {
+    case Recovery::kClearMaps:
+      ++decision_.clear_generation;
+      decision_.hold = true;
+      break;
+    case Recovery::kBacktrack:
+      ready = trail_.size() > 0;
+      if (ready) {
+        backtrack_age_ = trail_.age_back_along(in.pose.x_m, in.pose.y_m, config_.backtrack_m);
+        const Pose2D& target = trail_.at(backtrack_age_);
+        decision_.goal = {FieldKind::kToward, {}, target.x_m, target.y_m, 0, 0};
+      }
+      break;
+    case Recovery::kMaxClearance: {
+      ready = in.costmap != nullptr;
+      if (ready) {
+        const ClearBearing clear = clearest_bearing(*in.costmap, in.cells_per_side, in.resolution_m, kClearanceBearings,
+                                                    config_.clearance_sector_rad, config_.underneath_m);
+        decision_.goal = {FieldKind::kAlong, {}, in.pose.x_m, in.pose.y_m, in.pose.yaw_rad + clear.bearing_rad, 0};
+      }
+      break;
+    }
+    case Recovery::kWallFollow: {
+      ready = in.costmap != nullptr;
+      if (ready) {
+        const NearestObstacle left = nearest_obstacle(*in.costmap, in.cells_per_side, in.resolution_m, true, config_.underneath_m);
+        const NearestObstacle right = nearest_obstacle(*in.costmap, in.cells_per_side, in.resolution_m, false, config_.underneath_m);
+        ready = left.found || right.found;
+        wall_on_left_ = left.found && (!right.found || left.distance_m <= right.distance_m);
+        ready = ready && wall_goal(in, wall_on_left_);
+      }
+      break;
+    }
+    case Recovery::kNone: break;
+  }
+  if (!ready) end(false, in);
+}
+
+int HealthMonitor::judge(const HealthInput& in) noexcept {
+  const double elapsed_s = seconds(in.time_ns - decision_.since_ns);
+  const Recovery running = decision_.behaviour;
+  const double limit_s = config_.time_limit_s[static_cast<std::size_t>(running) - 1];
+  // Clearing the maps leaves nothing seen for a while: only its verdict counts then.
+  if (running == Recovery::kClearMaps) {
+    // Held while the first fresh scans come in; then planned toward the goal as usual.
+    decision_.hold = elapsed_s < config_.clear_rebuild_s;
+    if (decision_.hold) return elapsed_s >= limit_s ? -1 : 0;
+    if (in.plan == LocalPlanStatus::kMoving) return 1;
+  }
+  if (in.plan == LocalPlanStatus::kNothingSafe) {
+    if (unsafe_since_ns_ < 0) unsafe_since_ns_ = in.time_ns;
+    if (seconds(in.time_ns - unsafe_since_ns_) >= config_.nothing_safe_s) return -1;
+  } else {
+    unsafe_since_ns_ = -1;
+  }
+  switch (running) {
+    case Recovery::kBacktrack:
+      if (std::hypot(in.pose.x_m - decision_.goal.x_m, in.pose.y_m - decision_.goal.y_m) <= config_.arrive_m) return 1;
+      break;
+    case Recovery::kMaxClearance: {
+      const double along = std::cos(decision_.goal.bearing_rad) * (in.pose.x_m - started_at_.x_m) +
+                           std::sin(decision_.goal.bearing_rad) * (in.pose.y_m - started_at_.y_m);
+      if (along >= config_.clearance_drive_m) return 1;
+      break;
+    }
+    case Recovery::kWallFollow:
+      if (travelled_m_ >= config_.wall_follow_m) return 1;
+      // The wall as the latest costmap shows it; where it shows none, the last one seen.
+      if (in.costmap != nullptr) wall_goal(in, wall_on_left_);
+      break;
+    case Recovery::kClearMaps:
+    case Recovery::kNone: break;
+  }
+  return elapsed_s >= limit_s ? -1 : 0;
+}
+
+void HealthMonitor::end(bool worked, const HealthInput& in) noexcept {
+  if (worked) {
+    ++decision_.succeeded;
+    if (decision_.behaviour == Recovery::kBacktrack) trail_.forget_newest(backtrack_age_);
+    decision_.mode = NavMode::kNominal;
+    decision_.behaviour = Recovery::kNone;
+    decision_.trouble = Trouble::kNone;
+    decision_.hold = false;
+    decision_.since_ns = in.time_ns;
+    travelled_m_ = 0;
+    restart_watch();
+    return;
+  }
+  ++decision_.failed;
+  decision_.hold = false;
+  start(decision_.trouble, in);
+}
+
+void HealthMonitor::restart_watch() noexcept {
+  samples_held_ = 0;
+  unsafe_since_ns_ = no_route_since_ns_ = -1;
+}
+
+bool HealthMonitor::wall_goal(const HealthInput& in, bool left) noexcept {
+  const NearestObstacle wall = nearest_obstacle(*in.costmap, in.cells_per_side, in.resolution_m, left, config_.underneath_m);
+  if (!wall.found) return false;
+  const CostmapPose& at = in.costmap->pose;
+  const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
+  const double wx = at.x_m + c * wall.x_m - s * wall.y_m, wy = at.y_m + s * wall.x_m + c * wall.y_m;
+  // Along the wall: the way to it turned a quarter away from it, so the robot goes on
+  // with the wall on the same side.
+  const double toward = std::atan2(wy - at.y_m, wx - at.x_m);
+  const double along = toward + (left ? -0.5 : 0.5) * std::numbers::pi;
+  decision_.goal = {FieldKind::kAlongWall, {}, wx, wy, along, config_.wall_distance_m};
+  return true;
+}
+
+}  // namespace talus::nav

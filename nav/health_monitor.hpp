@@ -1,0 +1,143 @@
+#pragma once
+// The navigation health monitor's policy (DESIGN.md §5; rt/health_task.hpp is the
+// mechanism that judges the tasks' timing): from what the robot does, when to recover,
+// with which behaviour, whether the behaviour worked, and when to give up and stop safely.
+//
+// Trouble, seen at the local planner's rate:
+//   nothing safe — the local planner has found no safe first motion for nothing_safe_s;
+//   no progress  — over the last progress_window_s the robot was told to move at least
+//                  min_commanded_m and moved less than progress_fraction of it (a wheel
+//                  spinning in mud, a track against a rock);
+//   no route     — the cost to go has had no way from the robot's place for no_route_s.
+// Each has its ladder (recovery_ladder.hpp). The behaviours, each with its own success
+// and failure and a time limit, driven by the local planner's primitives swept over the
+// latest costmap like every other motion (recovery_field.hpp):
+//   clear maps    — the layers forget what they saw and rebuild from fresh scans, the robot
+//                   held still meanwhile; it worked if, clear_rebuild_s later, something is safe;
+//   backtrack     — back to the pose backtrack_m back along the trail the robot came by
+//                   (pose_trail.hpp); it worked if the robot gets within arrive_m of it;
+//   max clearance — open loop along the bearing the latest costmap is clear the farthest;
+//                   it worked once clearance_drive_m is made good along it;
+//   wall follow   — along the nearest wall on the nearer side at wall_distance_m, needing
+//                   no map or localisation; it worked after wall_follow_m of travel.
+// A behaviour also fails if nothing is safe for nothing_safe_s during it; a failure goes
+// straight on up the same trouble's ladder. reset_after_m of travel in nominal driving
+// resets every ladder. A safe stop — a ladder spent, or the task health at safe stop — is
+// for good: the robot is held where it is.
+//
+// Sized at construction; step() allocates nothing.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "nav/local_planner.hpp"
+#include "nav/planar_motion.hpp"
+#include "nav/pose_trail.hpp"
+#include "nav/recovery_field.hpp"
+#include "nav/recovery_ladder.hpp"
+#include "nav/short_range_layer.hpp"
+
+namespace talus::nav {
+
+struct HealthMonitorConfig {
+  double nothing_safe_s = 1.5;
+  double no_route_s = 3.0;
+  double progress_window_s = 3.0;
+  double progress_fraction = 0.25;
+  double min_commanded_m = 0.5;
+  double reset_after_m = 5.0;
+  double trail_spacing_m = 0.25;
+  std::size_t trail_poses = 400;
+  double clear_rebuild_s = 1.0;
+  double backtrack_m = 2.0;
+  double arrive_m = 0.3;
+  double clearance_drive_m = 2.0;
+  double clearance_sector_rad = 0.35;  // a bearing counts as clear as its sector ± this
+  double wall_follow_m = 4.0;
+  double wall_distance_m = 0.5;  // from the nearest lethal cell, which already counts the footprint
+  double underneath_m = 0.3;     // the footprint's half width: no obstacle is looked for closer
+  std::array<double, kRecoveries> time_limit_s = {5.0, 15.0, 10.0, 20.0};  // [recovery - 1]
+  Ladders ladders;
+};
+
+enum class NavMode : std::uint8_t { kNominal = 0, kRecovering = 1, kSafeStop = 2 };
+enum class StopReason : std::uint8_t { kNone = 0, kLadderSpent = 1, kTaskHealth = 2 };
+const char* to_string(NavMode mode) noexcept;
+const char* to_string(StopReason reason) noexcept;
+
+// What the monitor sees at each of its steps.
+struct HealthInput {
+  std::int64_t time_ns = 0;
+  bool has_pose = false;
+  Pose2D pose;                  // the pose estimate, odometry frame
+  LocalPlanStatus plan = LocalPlanStatus::kNoRoute;  // the latest plan's
+  Twist2D commanded;            // what the robot is told to do now
+  const Costmap* costmap = nullptr;  // the latest fused short-range costmap, if any
+  std::size_t cells_per_side = 0;
+  double resolution_m = 0;
+  bool route_done = false;
+  bool tasks_at_safe_stop = false;  // the task health (rt/watchdog.hpp) has reached safe stop
+};
+
+// Plain data: the monitor's decision is recorded and replayed like any task's output.
+struct HealthDecision {
+  NavMode mode = NavMode::kNominal;
+  Recovery behaviour = Recovery::kNone;  // running, when recovering
+  Trouble trouble = Trouble::kNone;      // that it answers
+  StopReason stop = StopReason::kNone;
+  bool hold = false;  // the robot is to stand still: a safe stop, or the maps rebuilding
+  std::uint8_t reserved[3] = {};  // keeps the layout free of padding (digests hash every byte)
+  std::uint32_t clear_generation = 0;  // bumped by each clear maps: the layers forget on a change
+  std::uint32_t recoveries = 0;        // behaviours started, all told
+  std::uint32_t succeeded = 0, failed = 0;
+  std::array<std::uint32_t, kTroubles> troubles{};     // how often each was seen, [trouble - 1]
+  std::array<std::uint32_t, kRecoveries> started{};    // each behaviour, [recovery - 1]
+  std::uint32_t reserved2 = 0;
+  RecoveryGoal goal;  // the moving behaviours' field
+  std::int64_t since_ns = 0;  // when the behaviour started, or the safe stop
+};
+
+class HealthMonitor {
+ public:
+  explicit HealthMonitor(const HealthMonitorConfig& config);
+
+  const HealthDecision& step(const HealthInput& in) noexcept;
+  const HealthDecision& decision() const noexcept { return decision_; }
+  const PoseTrail& trail() const noexcept { return trail_; }
+
+ private:
+  // Commanded travel and the pose at a moment, for the progress window.
+  struct Sample {
+    std::int64_t time_ns = 0;
+    double commanded_m = 0;  // all told, up to then
+    Pose2D pose;
+  };
+  static constexpr std::size_t kSamples = 32;
+
+  Trouble trouble(const HealthInput& in) noexcept;
+  void start(Trouble trouble, const HealthInput& in) noexcept;
+  // Whether the running behaviour has worked (1), failed (-1) or goes on (0); updates its goal.
+  int judge(const HealthInput& in) noexcept;
+  void end(bool worked, const HealthInput& in) noexcept;
+  void restart_watch() noexcept;  // the trouble timers and the progress window, from now
+  bool wall_goal(const HealthInput& in, bool left) noexcept;
+
+  HealthMonitorConfig config_;
+  RecoveryLadder ladder_;
+  PoseTrail trail_;
+  HealthDecision decision_;
+  std::array<Sample, kSamples> samples_{};
+  std::size_t samples_held_ = 0, newest_sample_ = 0;
+  double commanded_m_ = 0;  // all told
+  std::int64_t last_time_ns_ = 0;
+  std::int64_t unsafe_since_ns_ = -1, no_route_since_ns_ = -1;
+  // The running behaviour's bookkeeping.
+  Pose2D started_at_;
+  std::size_t backtrack_age_ = 0;
+  bool wall_on_left_ = false;
+  double travelled_m_ = 0;     // since it started; in nominal driving, since the last recovery
+  Pose2D last_pose_;
+  bool has_last_pose_ = false;
+};
+
+}  // namespace talus::nav

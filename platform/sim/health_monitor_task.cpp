@@ -1,0 +1,51 @@
+#include "platform/sim/health_monitor_task.hpp"
+
+namespace talus::platform::sim {
+
+HealthMonitorTask::HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config,
+                                     ShortRangeTask& short_range, MidRangeTask& mid_range, LongRangeTask& long_range,
+                                     LocalPlannerTask& local_planner,
+                                     const rt::RecordedChannel<rt::HealthReport>& task_health)
+    : monitor_(config),
+      short_range_(short_range),
+      mid_range_(mid_range),
+      long_range_(long_range),
+      local_planner_(local_planner),
+      task_health_(task_health),
+      output_(journal, "health_decision", kName) {
+  local_planner_.attach(monitor_.decision());
+}
+
+void HealthMonitorTask::step(const rt::TaskContext& context) {
+  const PlanState& plan = local_planner_.state();
+  const nav::ShortRangeLayer& layer = short_range_.layer();
+  // Once per plan: the costmap it was made on gives the time and the pose.
+  if (plan.plans > 0 && layer.size() > 0 && plan.plan.costmap_sequence >= judged_sequence_ &&
+      layer.fused().sequence == plan.plan.costmap_sequence) {
+    judged_sequence_ = plan.plan.costmap_sequence + 1;
+    const nav::Costmap& costmap = layer.fused();
+    rt::HealthReport health{};
+    nav::HealthInput in;
+    in.time_ns = costmap.pose.stamp_ns;
+    in.has_pose = true;
+    in.pose = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
+    in.plan = plan.plan.status;
+    in.commanded = plan.plan.twist;
+    in.costmap = &costmap;
+    in.cells_per_side = layer.cells_per_side();
+    in.resolution_m = layer.config().settling.resolution_m;
+    in.route_done = plan.waypoints > 0 && plan.waypoint == plan.waypoints;
+    in.tasks_at_safe_stop = task_health_.read(context, health) &&
+                            health.level >= static_cast<std::uint32_t>(rt::HealthLevel::kSafeStop);
+    const std::uint32_t generation = monitor_.decision().clear_generation;
+    if (monitor_.step(in).clear_generation != generation) {
+      short_range_.clear();
+      mid_range_.clear();
+      long_range_.clear();
+      local_planner_.forget();
+    }
+  }
+  output_.publish(context, monitor_.decision());
+}
+
+}  // namespace talus::platform::sim
