@@ -26,6 +26,7 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
       side_(cells_per_side),
       resolution_m_(resolution_m),
       step_(cells_per_side * cells_per_side * kAxes),
+      step_seen_near_({cells_per_side, cells_per_side}, resolution_m, 0),
       distance_(cells_per_side * cells_per_side, kInfinite),
       next_(cells_per_side * cells_per_side),
       previous_(cells_per_side * cells_per_side) {
@@ -138,12 +139,19 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
     const double du = static_cast<double>(u) - robot_u, dv = static_cast<double>(v) - robot_v;
     return du * du + dv * dv <= trusted_cells * trusted_cells;
   };
+  step_seen_near_.move_to(origin_);
   for (std::size_t v = 0; v < side_; ++v) {
     for (std::size_t u = 0; u < side_; ++u) {
-      const auto& headings = costs.at({origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)});
-      const bool trusted = within(u, v);
+      const CostGrid::Index at{origin_[0] + static_cast<std::int64_t>(u), origin_[1] + static_cast<std::int64_t>(v)};
+      const auto& headings = costs.at(at);
+      const CellCost worst = worst_of(headings);
+      const bool step_now = worst.cost == kCostLethal && (worst.reasons & kReasonStep) != 0;
+      std::uint8_t& seen_near = step_seen_near_.at(at);
+      const bool close_by = within(u, v);
+      if (close_by) seen_near = step_now ? 1 : 0;
+      const bool trusted = close_by || (seen_near != 0 && step_now);
       // Beyond trusted_m only the long range's walls block (see the header).
-      const bool far_wall = !trusted && worst_of(headings).cost == kCostLethal &&
+      const bool far_wall = !trusted && worst.cost == kCostLethal &&
                             wall_at(walls, static_cast<std::int64_t>(u), static_cast<std::int64_t>(v));
       for (std::size_t axis = 0; axis < kAxes; ++axis) {
         const CellCost c = along(headings, axis);

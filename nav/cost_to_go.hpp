@@ -26,7 +26,11 @@
 //   - beyond trusted_m the mid range sees the ground at grazing angles, and its steps and
 //     negatives there are as often a crest's shadow or the foot of a slope as a hole (the
 //     mine's 12° ramp down from a landing reads as a maze of them): only the long range's
-//     walls block, and any other lethal cell costs the most.
+//     walls block, and the cells the mid range last judged from within trusted_m a step,
+//     as long as it still calls them lethal — a wall the robot drove past stays a wall once
+//     it is farther (the long range's wall grid has gaps a metre wide where its beams
+//     barely reached a wall's top: in the mine the way led back through one, into the rock,
+//     and the Husky circled at the end of leg 1); any other lethal cell costs the most.
 // An unknown cell costs unknown_factor, so the search explores the unseen rather than give
 // up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
@@ -129,6 +133,9 @@ class CostToGo final : public ProgressField {
   // Per cell and axis: the cost of crossing it straight along that axis (the footprint at
   // that heading); 0: blocked.
   std::vector<std::uint16_t> step_;
+  // Per cell of the odometry frame, in the window: 1 where the mid range last judged it a
+  // step from within trusted_m (see the header).
+  RollingGrid<std::uint8_t, 2> step_seen_near_;
   std::vector<std::uint32_t> distance_;  // per cell, in cost units
   std::vector<std::uint32_t> next_, previous_;  // the bucket lists
   std::vector<std::uint32_t> buckets_;

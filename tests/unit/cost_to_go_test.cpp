@@ -268,6 +268,27 @@ TEST(CostToGo, FarLethalCellsBlockOnlyWhereTheLongRangeSeesAWall) {
   EXPECT_GT(planner.at(0.125, 0.125), 40.0);
 }
 
+// The same step, judged from within trusted_m — the robot driving along it 7 m away —
+// stays shut when the robot is back 15 m away, for as long as the mid range calls it a
+// step, with no wall seen by the long range (its grid has gaps); once the mid range calls
+// it ground, the memory does not hold it shut.
+TEST(CostToGo, AStepSeenFromNearStaysShutOnceTheRobotIsFar) {
+  Field f;
+  f.fill(15, -25, 15.5, 25, kCostLethal);
+  CostToGoConfig c = config();
+  c.trusted_m = 10;
+  CostToGo planner(c, kSide, kRes);
+  for (double y = -24.875; y < 25; y += 5) planner.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 8.125, y);
+  planner.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 0.125, 0.125);  // 15 m from it
+  CostToGo trusting(config(), kSide, kRes);
+  trusting.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 0.125, 0.125);
+  EXPECT_DOUBLE_EQ(planner.at(0.125, 0.125), trusting.at(0.125, 0.125));
+  // Ground now: the straight way, at once.
+  f.fill(15, -25, 15.5, 25, 0);
+  planner.plan(f.grid, f.walls, nullptr, 20.125, 0.125, 0.125, 0.125);
+  EXPECT_NEAR(planner.at(0.125, 0.125), 20.0, 1e-9);
+}
+
 TEST(CostToGo, GoalBeyondTheWindowIsReachedThroughItsEdge) {
   Field f;
   CostToGo planner(config(), kSide, kRes);
