@@ -5,13 +5,14 @@ namespace talus::platform::sim {
 HealthMonitorTask::HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config,
                                      ShortRangeTask& short_range, MidRangeTask& mid_range, LongRangeTask& long_range,
                                      LocalPlannerTask& local_planner,
-                                     const rt::RecordedChannel<rt::HealthReport>& task_health)
+                                     const rt::RecordedChannel<rt::HealthReport>& task_health, bool plans_drive)
     : monitor_(config),
       short_range_(short_range),
       mid_range_(mid_range),
       long_range_(long_range),
       local_planner_(local_planner),
       task_health_(task_health),
+      plans_drive_(plans_drive),
       output_(journal, "health_decision", kName) {
   local_planner_.attach(monitor_.decision());
 }
@@ -20,7 +21,7 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
   const PlanState& plan = local_planner_.state();
   const nav::ShortRangeLayer& layer = short_range_.layer();
   // Once per plan: the costmap it was made on gives the time and the pose.
-  if (plan.plans > 0 && layer.size() > 0 && plan.plan.costmap_sequence >= judged_sequence_ &&
+  if (plans_drive_ && plan.plans > 0 && layer.size() > 0 && plan.plan.costmap_sequence >= judged_sequence_ &&
       layer.fused().sequence == plan.plan.costmap_sequence) {
     judged_sequence_ = plan.plan.costmap_sequence + 1;
     const nav::Costmap& costmap = layer.fused();

@@ -4,7 +4,9 @@
 // on the costmap it was made on, with the task health (rt/health_task.hpp), and decides
 // for the local planner's next plan: nominal, a recovery's field, or hold still. Clearing
 // the maps it does itself — every layer and the planner's memory are stepped by its own
-// thread (SimApp checks), so between their steps nothing else touches them.
+// thread (SimApp checks), so between their steps nothing else touches them. Under the
+// scripted drive nothing the planners decide moves the robot: the monitor judges nothing
+// and recovers nothing.
 #include "nav/health_monitor.hpp"
 #include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
@@ -22,7 +24,7 @@ class HealthMonitorTask final : public rt::Task {
 
   HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config, ShortRangeTask& short_range,
                     MidRangeTask& mid_range, LongRangeTask& long_range, LocalPlannerTask& local_planner,
-                    const rt::RecordedChannel<rt::HealthReport>& task_health);
+                    const rt::RecordedChannel<rt::HealthReport>& task_health, bool plans_drive);
   void step(const rt::TaskContext& context) override;
 
   const nav::HealthDecision& decision() const noexcept { return monitor_.decision(); }
@@ -35,6 +37,7 @@ class HealthMonitorTask final : public rt::Task {
   LongRangeTask& long_range_;
   LocalPlannerTask& local_planner_;
   const rt::RecordedChannel<rt::HealthReport>& task_health_;
+  bool plans_drive_;
   std::uint64_t judged_sequence_ = 0;  // the first plan's costmap not yet judged
   rt::RecordedChannel<nav::HealthDecision> output_;
 };

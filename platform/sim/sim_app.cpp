@@ -149,7 +149,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
-                                                        health_->report());
+                                                        health_->report(), !scripted_);
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.

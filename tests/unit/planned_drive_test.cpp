@@ -1,6 +1,7 @@
 // The planned drive closed loop (talus sim --drive planned): the planners find the gap in
 // a wall they can pass and stop before one they cannot, get out of four of the classic
-// traps, and every run replays bit for bit without allocating after start-up.
+// traps, recover where no way leads and stop safely, and every run replays bit for bit
+// without allocating after start-up.
 #include <gtest/gtest.h>
 
 #include "../support/sim_run.hpp"
@@ -77,3 +78,39 @@ INSTANTIATE_TEST_SUITE_P(PlannedDrive, EveryRobot, testing::Values("husky", "tel
                          [](const auto& robot) { return std::string(robot.param); });
 
 }  // namespace
+
+// The health monitor's whole ladder, as the recording has it: in a pen with no way out,
+// no route three times — clear the maps (the fresh maps show no way either: failed), then
+// follow a wall twice (4 m each: succeeded) — and on the fourth, every recovery tried, the
+// safe stop, which ends the mission with no critical failure.
+TEST(PlannedDrive, BoxedInTheHuskyClimbsTheNoRouteLadderAndStopsSafely) {
+  const std::string dir = fresh_dir("planned-boxed-in");
+  ASSERT_EQ(record_sim(dir, test_world("boxed_in"), "husky", 0, std::nullopt, true, "", "planned"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "goals_reached"), 0.0) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 3}"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 1, \"backtrack\": 0, \"max_clearance\": 0, \"wall_follow\": 2}"),
+            std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries"), 3.0) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 2.0) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries_failed"), 1.0) << summary;
+  EXPECT_NE(summary.find("\"safe_stop\": true"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 25.7) << summary;
+  EXPECT_LT(summary_number(summary, "sim_time_s"), 26.5) << summary;  // over at rest, not at the 120 s limit
+  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
+}
+
+// Under the scripted drive the planners move nothing: in the same pen the script drives
+// into the wall, and the health monitor, judging nothing, recovers nothing.
+TEST(PlannedDrive, UnderTheScriptedDriveTheMonitorRecoversNothing) {
+  const std::string dir = fresh_dir("scripted-boxed-in");
+  ASSERT_EQ(record_sim(dir, test_world("boxed_in"), "husky", 0, std::nullopt, true, "", "scripted"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 1.0) << summary;  // the pen's wall
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 0}"), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries"), 0.0) << summary;
+  EXPECT_NE(summary.find("\"safe_stop\": false"), std::string::npos) << summary;
+}
