@@ -89,7 +89,7 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   progress_window_s: 3.0     # ... or over this window, told to move at least
   min_commanded_m: 0.5       #   this far, the robot moved less than
   progress_fraction: 0.25    #   this share of it (the simulator calls 10 % over 5 s stuck)
-  reset_after_m: 5.0         # this much travel in nominal driving resets the ladders
+  reset_after_m: 5.0         # this far from the last trouble's place, in nominal driving, resets the ladders
   trail_spacing_m: 0.25      # the trail the robot came by: a pose this far apart ...
   trail_poses: 400           # ... this many (100 m)
   clear_rebuild_s: 1.0       # clear maps: held still this long while fresh scans come in

@@ -61,10 +61,11 @@ const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
 
   if (decision_.mode == NavMode::kNominal) {
     trail_.record(in.pose);
-    if (travelled_m_ >= config_.reset_after_m) ladder_.reset();
+    if (std::hypot(in.pose.x_m - trouble_at_.x_m, in.pose.y_m - trouble_at_.y_m) >= config_.reset_after_m) ladder_.reset();
     const Trouble now = trouble(in);
     if (now != Trouble::kNone) {
       ++decision_.troubles[static_cast<std::size_t>(now) - 1];
+      trouble_at_ = in.pose;
       start(now, in);
     }
     return decision_;
@@ -208,7 +209,6 @@ void HealthMonitor::end(bool worked, const HealthInput& in) noexcept {
     decision_.trouble = Trouble::kNone;
     decision_.hold = false;
     decision_.since_ns = in.time_ns;
-    travelled_m_ = 0;
     restart_watch();
     return;
   }

@@ -21,8 +21,10 @@
 //   wall follow   — along the nearest wall on the nearer side at wall_distance_m, needing
 //                   no map or localisation; it worked after wall_follow_m of travel.
 // A behaviour also fails if nothing is safe for nothing_safe_s during it; a failure goes
-// straight on up the same trouble's ladder. reset_after_m of travel in nominal driving
-// resets every ladder. A safe stop — a ladder spent, or the task health at safe stop — is
+// straight on up the same trouble's ladder. Every ladder starts again once the robot,
+// driving nominally, is reset_after_m from where the last trouble arose: progress, which
+// circling on the spot of its trouble is not (the Husky circled so at the mine's first
+// half-turn, 24 backtracks each reset by the circle's travel). A safe stop — a ladder spent, or the task health at safe stop — is
 // for good: the robot is held where it is.
 //
 // Sized at construction; step() allocates nothing.
@@ -135,7 +137,8 @@ class HealthMonitor {
   Pose2D started_at_;
   std::size_t backtrack_age_ = 0;
   bool wall_on_left_ = false;
-  double travelled_m_ = 0;     // since it started; in nominal driving, since the last recovery
+  double travelled_m_ = 0;  // since the running behaviour started
+  Pose2D trouble_at_;       // where the last trouble arose
   Pose2D last_pose_;
   bool has_last_pose_ = false;
 };

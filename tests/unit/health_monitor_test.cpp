@@ -139,13 +139,14 @@ TEST(HealthMonitor, TaskHealthAtSafeStopStopsTheRobot) {
   EXPECT_EQ(d.recoveries, 0u);
 }
 
-TEST(HealthMonitor, TravelInNominalDrivingResetsTheLadder) {
+TEST(HealthMonitor, GettingAwayFromTheTroubleResetsTheLadder) {
   MadeUpRun run;
   int backtracks = 0;
   double x = 0;
-  // Three times: 6 m of driving (more than reset_after_m), then stuck for good measure.
+  // Three times: 8 m of driving — 6 m past where the last trouble arose, 2 m back along
+  // the trail, more than reset_after_m — then stuck.
   for (int round = 0; round < 3; ++round) {
-    for (int i = 0; i < 120; ++i) run.step(x += 0.05);
+    for (int i = 0; i < 160; ++i) run.step(x += 0.05);
     while (run.step(x).mode == NavMode::kNominal) {
     }
     backtracks += run.monitor.decision().behaviour == Recovery::kBacktrack ? 1 : 0;
@@ -154,6 +155,33 @@ TEST(HealthMonitor, TravelInNominalDrivingResetsTheLadder) {
     ASSERT_EQ(run.monitor.decision().mode, NavMode::kNominal);
   }
   EXPECT_EQ(backtracks, 3);  // a ladder of one backtrack, reset each time
+}
+
+// Circling on the spot of its trouble — 20 m of travel, never 5 m from where it arose —
+// is no progress: the next trouble climbs on, and a ladder of one backtrack is spent.
+TEST(HealthMonitor, CirclingWhereTheTroubleAroseDoesNotResetTheLadder) {
+  MadeUpRun run;
+  double x = 0;
+  for (int i = 0; i < 40; ++i) run.step(x += 0.05);
+  while (run.step(x).mode == NavMode::kNominal) {
+  }
+  ASSERT_EQ(run.monitor.decision().behaviour, Recovery::kBacktrack);
+  const double back = run.monitor.decision().goal.x_m;
+  run.step(back, LocalPlanStatus::kMoving, -0.3);
+  ASSERT_EQ(run.monitor.decision().mode, NavMode::kNominal);
+  for (int i = 1; i <= 400; ++i) {  // a circle of 1.5 m radius about (2, 1.5), at 0.5 m/s
+    const double a = 0.05 * i / 1.5;
+    run.t_ns += kStepNs;
+    run.in.time_ns = run.t_ns;
+    run.in.pose = {2 + 1.5 * std::sin(a), 1.5 - 1.5 * std::cos(a), a};
+    run.in.plan = LocalPlanStatus::kMoving;
+    run.in.commanded = {0.5, 0, 0.5 / 1.5};
+    ASSERT_EQ(run.monitor.step(run.in).mode, NavMode::kNominal) << i;
+  }
+  while (run.step(2.0).mode == NavMode::kNominal) {
+  }
+  EXPECT_EQ(run.monitor.decision().mode, NavMode::kSafeStop);
+  EXPECT_EQ(run.monitor.decision().stop, StopReason::kLadderSpent);
 }
 
 TEST(HealthMonitor, StepsWithoutAllocating) {
