@@ -58,7 +58,7 @@ tasks:
     group: sensing
     divisor: 5
     offset: 3
-    budget_us: 200
+    budget_us: 3000        # some 4 us a plan; clearing the maps, once a recovery, some 2.5 ms
     order: 6
   - name: mid_range        # the window settled coarsely into the 50 m grid, at 2 Hz
     group: sensing

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace talus::nav {
@@ -49,15 +50,36 @@ ClearBearing clearest_bearing(const Costmap& costmap, std::size_t cells_per_side
 
 NearestObstacle nearest_obstacle(const Costmap& costmap, std::size_t cells_per_side, double resolution_m, bool left,
                                  double from_m) noexcept {
+  // Square rings about the robot, outward, until a ring lies beyond the nearest found:
+  // walls are near when a robot follows one, and the whole costmap is 40,000 cells.
+  const auto side = static_cast<std::int64_t>(cells_per_side);
   const double half_m = 0.5 * resolution_m * static_cast<double>(cells_per_side);
+  const std::int64_t centre = side / 2;  // the robot stands on this cell's lower corner
   NearestObstacle nearest;
-  for (std::size_t cy = 0; cy < cells_per_side; ++cy) {
+  double best_sq = 0;
+  const auto look = [&](std::int64_t cx, std::int64_t cy) {
+    if (cx < 0 || cy < 0 || cx >= side || cy >= side) return;
+    const double x = (static_cast<double>(cx) + 0.5) * resolution_m - half_m;
     const double y = (static_cast<double>(cy) + 0.5) * resolution_m - half_m;
-    if (left ? y <= 0 : y >= 0) continue;
-    for (std::size_t cx = 0; cx < cells_per_side; ++cx) {
-      const double x = (static_cast<double>(cx) + 0.5) * resolution_m - half_m, d = std::hypot(x, y);
-      if (d < from_m || (nearest.found && d >= nearest.distance_m) || !obstacle(costmap, cy * cells_per_side + cx)) continue;
-      nearest = {true, x, y, d};
+    const double d_sq = x * x + y * y;
+    if ((left ? y <= 0 : y >= 0) || d_sq < from_m * from_m || (nearest.found && d_sq >= best_sq)) return;
+    if (!obstacle(costmap, static_cast<std::size_t>(cy * side + cx))) return;
+    nearest = {true, x, y, std::sqrt(d_sq)};
+    best_sq = d_sq;
+  };
+  for (std::int64_t ring = 0; ring < centre; ++ring) {
+    // Ring r's cells are the square's edge from centre - 1 - r to centre + r; the nearest
+    // of their centres lies r + 0.5 cells out.
+    const double inner_m = (static_cast<double>(ring) + 0.5) * resolution_m;
+    if (nearest.found && inner_m * inner_m > best_sq) break;
+    const std::int64_t lo = centre - 1 - ring, hi = centre + ring;
+    for (std::int64_t c = lo; c <= hi; ++c) {
+      look(c, lo);
+      look(c, hi);
+    }
+    for (std::int64_t c = lo + 1; c < hi; ++c) {
+      look(lo, c);
+      look(hi, c);
     }
   }
   return nearest;
