@@ -1,8 +1,10 @@
 // config/navigation.yaml with the Husky: each layer's configuration as derived (the body
 // up to the lidar's top, the mid-range clearance raised to the noise floor with the
 // body's top kept, even grids),
-// and a bad value stopping start-up with file, line and key.
+// and a bad value stopping start-up with file, line and key; the health monitor's
+// recovery ladders as shipped, and a behaviour it does not have refused the same way.
 #include "platform/config/navigation_config.hpp"
+#include "platform/config/recovery_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,41 @@ TEST(NavigationConfig, ABadValueNamesFileLineAndKey) {
     EXPECT_EQ(e.error().key, "mid_range.scans");
     EXPECT_EQ(std::string(e.what()).rfind("navigation.yaml:" + std::to_string(line) + ": mid_range.scans", 0), 0u)
         << e.what();
+  }
+}
+
+TEST(NavigationConfig, TheShippedRecoveryLaddersAndThresholds) {
+  const nav::HealthMonitorConfig c = parse_recovery_config(read_config_text(kFile), kFile, husky());
+  EXPECT_DOUBLE_EQ(c.nothing_safe_s, 1.5);
+  EXPECT_DOUBLE_EQ(c.progress_window_s, 3.0);
+  EXPECT_EQ(c.trail_poses, 400u);
+  EXPECT_DOUBLE_EQ(c.underneath_m, 0.5 * husky().width_m);
+  EXPECT_NEAR(c.clearance_sector_rad, 20 * 3.14159265358979 / 180, 1e-9);
+  EXPECT_DOUBLE_EQ(c.time_limit_s[static_cast<std::size_t>(nav::Recovery::kWallFollow) - 1], 20.0);
+  const nav::Ladder& no_progress = c.ladders[static_cast<std::size_t>(nav::Trouble::kNoProgress) - 1];
+  ASSERT_EQ(no_progress.size(), 3u);
+  EXPECT_EQ(no_progress[0].behaviour, nav::Recovery::kBacktrack);
+  EXPECT_EQ(no_progress[0].tries, 2u);
+  EXPECT_EQ(no_progress[2].behaviour, nav::Recovery::kWallFollow);
+  const nav::Ladder& no_route = c.ladders[static_cast<std::size_t>(nav::Trouble::kNoRoute) - 1];
+  ASSERT_EQ(no_route.size(), 2u);
+  EXPECT_EQ(no_route[0].behaviour, nav::Recovery::kClearMaps);
+}
+
+TEST(NavigationConfig, ARecoveryTheMonitorDoesNotHaveNamesFileLineAndKey) {
+  std::string text = read_config_text(kFile);
+  const std::string good = "      - {recovery: max_clearance, tries: 1}\n      - {recovery: wall_follow, tries: 1}\n    no_route:";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("      - {recovery: max_clearance").size(), "      - {recovery: reboot");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  try {
+    parse_recovery_config(text, "navigation.yaml", husky());
+    FAIL() << "accepted a recovery named reboot";
+  } catch (const ConfigException& e) {
+    EXPECT_EQ(e.error().where.line, line);
+    EXPECT_EQ(e.error().key, "recovery.ladder.no_progress[1].recovery");
+    EXPECT_NE(std::string(e.what()).find("'reboot'"), std::string::npos) << e.what();
   }
 }
 
