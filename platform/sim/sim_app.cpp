@@ -320,6 +320,17 @@ std::string SimApp::report() const {
                   f.time_s, f.x_m, f.y_m, f.detail.data());
     text += line;
   }
+  const nav::HealthDecision& health = health_monitor_->decision();
+  if (health.recoveries > 0) {
+    std::snprintf(line, sizeof line, "  recoveries: %" PRIu32 " (%" PRIu32 " worked, %" PRIu32 " failed)\n",
+                  health.recoveries, health.succeeded, health.failed);
+    text += line;
+  }
+  if (health.mode == nav::NavMode::kSafeStop) {
+    std::snprintf(line, sizeof line, "  safe stop at t=%.1f s: %s\n", static_cast<double>(health.since_ns) * 1e-9,
+                  nav::to_string(health.stop));
+    text += line;
+  }
   return text;
 }
 
