@@ -101,8 +101,8 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   wall_distance_m: 0.5       # ... this far from it (lethal cells count the footprint already)
   time_limit_s: {clear_maps: 5, backtrack: 15, max_clearance: 10, wall_follow: 20}
   ladder:                    # per trouble, the behaviours in turn; spent, the robot stops safely
-    nothing_safe:
-      - {recovery: clear_maps, tries: 1}
+    nothing_safe:            # no clear_maps: forgetting what was seen where the lidars are blind
+                             # holds a robot that memory lets move (the X-Maxx on rough)
       - {recovery: backtrack, tries: 2}
       - {recovery: max_clearance, tries: 1}
       - {recovery: wall_follow, tries: 1}
