@@ -86,7 +86,9 @@ int sim_command(int argc, char** argv) {
                  "and can tip over, collide, fall or get stuck. By default the robot tracks the route\n"
                  "the world's scripted drive traces; with --drive planned it drives itself to the\n"
                  "world's goals (a cost to go on the mid-range costmap, motion primitives scored on\n"
-                 "the short-range one, the chosen one tracked), which does not yet finish every world.\n"
+                 "the short-range one, the chosen one tracked), which does not yet finish every world;\n"
+                 "a health monitor answers trouble with recovery behaviours and, once they are spent,\n"
+                 "stops the robot safely (the recovery section of the navigation file).\n"
                  "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png,\n"
                  "DIR/hazards.pgm (the platform's ground-truth hazards) and DIR/short_range.png (the\n"
                  "last short-range costmap beside the ground truth).",
