@@ -33,7 +33,7 @@
 // same as a rim; the mid range tells. Among the safe primitives, a score in metres per
 // second:
 //   progress   — how fast it brings the robot down the progress field: the mid-range cost
-//                to go (cost_to_go.hpp), or a recovery behaviour's (recovery_fields.hpp)
+//                to go (cost_to_go.hpp), or a recovery behaviour's (recovery_field.hpp)
 //   − cost     — the mean cost along its sweep, cost_weight for the worst traversable;
 //   − clearance — up to clearance_weight as its sweep comes closer than clearance_m to a
 //                 lethal cell (the settling counted the footprint; this is margin);

@@ -2,7 +2,7 @@
 // What the local planner drives toward: a field of metres still to go over the odometry
 // frame, which the primitives are scored on bringing down (local_planner.hpp). The
 // mid-range cost to go is the nominal one (cost_to_go.hpp); each recovery behaviour has
-// its own (recovery_fields.hpp), so a recovery's motions are the same primitives, swept
+// its own (recovery_field.hpp), so a recovery's motions are the same primitives, swept
 // over the same latest costmap as every nominal one.
 namespace talus::nav {
 
