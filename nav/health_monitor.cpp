@@ -40,14 +40,12 @@ HealthMonitor::HealthMonitor(const HealthMonitorConfig& config)
     : config_(config), ladder_(config.ladders), trail_(config.trail_poses, config.trail_spacing_m) {}
 
 const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
-  const double dt_s = last_time_ns_ > 0 ? seconds(in.time_ns - last_time_ns_) : 0.0;
-  last_time_ns_ = in.time_ns;
-  commanded_m_ += std::hypot(in.commanded.speed_mps, in.commanded.lateral_mps) * dt_s;
-  if (in.has_pose) {
-    if (has_last_pose_) travelled_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
-    last_pose_ = in.pose;
-    has_last_pose_ = true;
+  if (last_time_ns_ > 0) {
+    commanded_m_ += std::hypot(in.commanded.speed_mps, in.commanded.lateral_mps) * seconds(in.time_ns - last_time_ns_);
+    travelled_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
   }
+  last_time_ns_ = in.time_ns;
+  last_pose_ = in.pose;
   if (decision_.mode == NavMode::kSafeStop) return decision_;
   if (in.tasks_at_safe_stop) {
     decision_.mode = NavMode::kSafeStop;
@@ -57,7 +55,7 @@ const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
     decision_.since_ns = in.time_ns;
     return decision_;
   }
-  if (in.route_done || !in.has_pose) return decision_;
+  if (in.route_done) return decision_;
 
   if (decision_.mode == NavMode::kNominal) {
     trail_.record(in.pose);

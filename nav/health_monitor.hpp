@@ -70,7 +70,6 @@ const char* to_string(StopReason reason) noexcept;
 // What the monitor sees at each of its steps.
 struct HealthInput {
   std::int64_t time_ns = 0;
-  bool has_pose = false;
   Pose2D pose;                  // the pose estimate, odometry frame
   LocalPlanStatus plan = LocalPlanStatus::kNoRoute;  // the latest plan's
   Twist2D commanded;            // what the robot is told to do now
@@ -139,8 +138,7 @@ class HealthMonitor {
   bool wall_on_left_ = false;
   double travelled_m_ = 0;  // since the running behaviour started
   Pose2D trouble_at_;       // where the last trouble arose
-  Pose2D last_pose_;
-  bool has_last_pose_ = false;
+  Pose2D last_pose_;  // the previous step's
 };
 
 }  // namespace talus::nav

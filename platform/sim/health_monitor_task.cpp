@@ -28,7 +28,6 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
     rt::HealthReport health{};
     nav::HealthInput in;
     in.time_ns = costmap.pose.stamp_ns;
-    in.has_pose = true;
     in.pose = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
     in.plan = plan.plan.status;
     in.commanded = plan.plan.twist;

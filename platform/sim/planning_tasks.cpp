@@ -45,7 +45,6 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
     const nav::HealthDecision nominal{};
     const nav::HealthDecision& decision = decision_ != nullptr ? *decision_ : nominal;
     state_.mode = decision.mode;
-    state_.behaviour = decision.behaviour;
     if (route_.done()) {
       state_.plan = {};
     } else if (decision.hold) {

@@ -31,9 +31,8 @@ struct PlanState {
   nav::LocalPlan plan;
   std::uint32_t waypoint = 0;  // the one driven to; == waypoints once all are reached
   std::uint32_t waypoints = 0;
-  nav::NavMode mode = nav::NavMode::kNominal;  // the health monitor's, which the plan followed
-  nav::Recovery behaviour = nav::Recovery::kNone;
-  std::uint8_t reserved[6] = {};
+  nav::NavMode mode = nav::NavMode::kNominal;  // the health monitor's (a safe stop ends the drive)
+  std::uint8_t reserved[7] = {};
   std::uint64_t plans = 0, nothing_safe = 0, no_route = 0;  // so far, and how many said so
 };
 

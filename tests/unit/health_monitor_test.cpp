@@ -30,7 +30,6 @@ struct MadeUpRun {
   const HealthDecision& step(double x_m, LocalPlanStatus plan = LocalPlanStatus::kMoving, double speed_mps = 0.5) {
     t_ns += kStepNs;
     in.time_ns = t_ns;
-    in.has_pose = true;
     in.pose = {x_m, 0, 0};
     in.plan = plan;
     in.commanded = {speed_mps, 0, 0};
