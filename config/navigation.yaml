@@ -83,6 +83,23 @@ tracking:                    # following the chosen primitive (nav/primitive_tra
   k_cross_lateral: 1.0
   max_age_s: 0.6             # an older plan is not followed: stop
 
+odometry:                    # the odometry multiplexer (nav/odometry_mux.hpp)
+  preference: [lio, vio, wheel_inertial]  # followed: the first of these that is clean
+  timeout_s: 0.5             # a source silent this long is out
+  max_position_sigma_m: 0.3  # ... one reporting more uncertainty than this
+  limit_factor: 2.0          # ... one moving, turning or accelerating faster than the robot's
+  speed_noise_mps: 0.5       #   limits times this plus these margins for the sources' noise
+  yaw_rate_noise_degps: 30
+  acceleration_noise_mps2: 5.0
+  consistency_window_s: 1.5  # the sources' motions over this window are compared:
+  consistency_m: 0.15        #   they agree within this plus
+  consistency_ratio: 0.1     #   this share of the distance, and
+  consistency_yaw_deg: 6     #   turn alike within this
+  slip_ratio: 0.5            # the wheels going this much further than the robot: slip
+  recover_s: 2.0             # clean this long before a source is followed again
+  glide_mps: 0.05            # the pose glides back onto the first-preferred source's frame
+  glide_degps: 0.5           # ... (its map: the goals') at most this fast once it is followed again
+
 recovery:                    # the health monitor's policy (nav/health_monitor.hpp)
   nothing_safe_s: 1.5        # trouble: nothing safe this long ...
   no_route_s: 3.0            # ... no way from the robot's place this long ...

@@ -35,6 +35,13 @@ lio:                        # an external lidar-inertial estimator
   jump_every_s: 0          # a relocalisation jump this often (0: never) ...
   jump_m: 0.0              # ... of this size, in a direction from the seeded generator
 
+vio:                        # an external visual-inertial estimator, in a frame of its own
+  rate_hz: 20
+  scale_error: 0.01        # standard deviation of its error in distance ...
+  yaw_rate_bias_degps: 0.1 # ... and in turn rate, each wandering (Gauss-Markov)
+  drift_time_s: 30         # ... with this correlation time
+  dust_dropout: 0.8        # probability a pose is not delivered in dust (the rest degraded)
+
 recorder:
   ring_bytes: 8388608
   segment_bytes: 268435456

@@ -37,4 +37,12 @@ inline Pose2D compose(const Pose2D& frame, const Pose2D& local) noexcept {
           frame.yaw_rad + local.yaw_rad};
 }
 
+// `pose` in the frame of `frame` (both given in one frame): compose's inverse, so that
+// compose(frame, relative(frame, pose)) is `pose`.
+inline Pose2D relative(const Pose2D& frame, const Pose2D& pose) noexcept {
+  const double c = std::cos(frame.yaw_rad), s = std::sin(frame.yaw_rad);
+  const double dx = pose.x_m - frame.x_m, dy = pose.y_m - frame.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, pose.yaw_rad - frame.yaw_rad};
+}
+
 }  // namespace talus::nav

@@ -11,7 +11,7 @@ namespace {
 
 void allow_sections(const ConfigReader& r) {
   r.allow_only(r.root(), "", {"short_range", "mid_range", "long_range", "ground_segmentation", "local_planner",
-                              "mid_range_planner", "tracking", "recovery"});
+                              "mid_range_planner", "tracking", "recovery", "odometry"});
 }
 
 // How far a lidar's housing reaches above its optical centre (a VLP-16 is 72 mm tall).

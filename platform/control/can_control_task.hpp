@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "drivers/cia402_master.hpp"
+#include "platform/control/can_control_state.hpp"
 #include "platform/control/journaled_can_bus.hpp"
 #include "platform/kinematics/drive_kinematics.hpp"
 #include "platform/kinematics/twist_limiter.hpp"
@@ -28,14 +29,6 @@
 #include "rt/task.hpp"
 
 namespace talus::platform {
-
-struct CanControlState {
-  double speed_mps, yaw_rate_radps;                    // commanded, after the limits
-  double measured_speed_mps, measured_yaw_rate_radps;  // from the drives' feedback
-  double odometry_x_m, odometry_y_m, odometry_yaw_rad; // wheel odometry
-  std::uint32_t stop_reasons;  // drivers::cia402::safety_reason bits
-  std::uint32_t enabled;       // every drive in operation enabled
-};
 
 struct CanControlCounters {
   std::uint64_t events = 0, safety_stops = 0, faults = 0, heartbeats_lost = 0, failed = 0, deadline_misses = 0;

@@ -18,14 +18,31 @@ std::size_t lidar_batch_bytes(const drivers::LidarModel& model, std::int64_t ing
                                                    model.packet_period_ns());
   return std::max<std::size_t>(8, 4 * per_period) * (2 + drivers::kVelodyneDataBytes);
 }
-constexpr std::int64_t kLioFreshNs = 300'000'000;
 }  // namespace
 
-OdometryIngestTask::OdometryIngestTask(rt::Journal& journal, rt::LiveSource* source)
+OdometryIngestTask::OdometryIngestTask(rt::Journal& journal, const nav::OdometryMuxConfig& config,
+                                       rt::LiveSource* source)
     : port_(journal, "odometry", "odometry_ingest", kOdometryBatchBytes, source),
-      output_(journal, "pose_estimate", "odometry_ingest") {}
+      mux_(config),
+      output_(journal, "pose_estimate", "odometry_ingest"),
+      health_(journal, "odometry_health", "odometry_ingest") {}
+
+void OdometryIngestTask::observe(nav::OdometrySourceId source, const nav::OdometrySample& sample) noexcept {
+  if (mux_.observe(source, sample)) keep_output();
+}
+
+void OdometryIngestTask::keep_output() noexcept {
+  // The history holds each pose once, in time order, for de-skew.
+  const nav::OdometrySample& p = mux_.pose();
+  const bool newer = history_count_ == 0 || p.stamp_ns > history_[(history_next_ + kHistory - 1) % kHistory].stamp_ns;
+  if (!newer) return;
+  history_[history_next_] = {p.stamp_ns, {p.x_m, p.y_m, p.z_m, p.roll_rad, p.pitch_rad, p.yaw_rad}};
+  history_next_ = (history_next_ + 1) % kHistory;
+  history_count_ = std::min(history_count_ + 1, kHistory);
+}
 
 void OdometryIngestTask::step(const rt::TaskContext& context) {
+  using nav::OdometrySourceId;
   for (rt::PacketBatch batch = port_.poll(context); const auto packet = batch.next();) {
     drivers::OdometryDatagram d;
     if (drivers::decode(*packet, d) != drivers::DatagramError::kNone) {
@@ -33,44 +50,61 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
       continue;
     }
     const auto stamp = static_cast<std::int64_t>(d.stamp_ns);
-    if (d.source == drivers::OdometrySource::kImu) {
-      gyro_z_radps_ = d.wz_radps;
-      continue;
+    switch (d.source) {
+      case drivers::OdometrySource::kImu:
+        gyro_z_radps_ = d.wz_radps;
+        roll_rad_ = d.roll_rad;
+        pitch_rad_ = d.pitch_rad;
+        break;
+      case drivers::OdometrySource::kWheel:
+        // A legged robot's controller: its leg odometry's body speed along the gyro's heading.
+        if (feedback_ == nullptr) {
+          observe(OdometrySourceId::kWheelInertial,
+                  wheels_.step(stamp, {d.vx_mps, d.vy_mps, gyro_z_radps_}, roll_rad_, pitch_rad_));
+        }
+        break;
+      case drivers::OdometrySource::kLio:
+      case drivers::OdometrySource::kVio:
+        observe(d.source == drivers::OdometrySource::kLio ? OdometrySourceId::kLio : OdometrySourceId::kVio,
+                {stamp, d.x_m, d.y_m, d.z_m, d.yaw_rad, d.roll_rad, d.pitch_rad, d.position_variance_m2, d.degraded});
+        break;
     }
-    if (d.source == drivers::OdometrySource::kLio) {
-      if (d.degraded) continue;  // the estimator says so itself: dead-reckon instead
-      // A good LIO pose re-anchors the dead reckoning.
-      estimate_ = {d.x_m, d.y_m, d.z_m, d.yaw_rad, stamp, static_cast<std::uint32_t>(d.source), 0};
-      attitude_ = {d.roll_rad, d.pitch_rad};
-      last_lio_ns_ = stamp;
-    } else if (d.source == drivers::OdometrySource::kWheel) {
-      const bool lio_fresh = last_lio_ns_ >= 0 && stamp - last_lio_ns_ < kLioFreshNs;
-      if (last_wheel_ns_ >= 0 && !lio_fresh && estimate_.source != 0) {
-        // Wheel-inertial dead reckoning from the last anchor: distance from the wheels,
-        // heading from the gyro (wheels skid in turns; the gyro does not).
-        const double dt_s = static_cast<double>(stamp - last_wheel_ns_) * 1e-9;
-        estimate_.yaw_rad = std::remainder(estimate_.yaw_rad + gyro_z_radps_ * dt_s, 2.0 * std::numbers::pi);
-        estimate_.x_m += d.vx_mps * std::cos(estimate_.yaw_rad) * dt_s;
-        estimate_.y_m += d.vx_mps * std::sin(estimate_.yaw_rad) * dt_s;
-        estimate_.stamp_ns = stamp;
-        estimate_.source = static_cast<std::uint32_t>(drivers::OdometrySource::kWheel);
-      } else if (estimate_.source == 0) {
-        estimate_ = {d.x_m, d.y_m, d.z_m, d.yaw_rad, stamp, static_cast<std::uint32_t>(d.source), 0};
-      }
-      last_wheel_ns_ = stamp;
-      if (lio_fresh) continue;
-    } else {
-      continue;
-    }
-    // The history holds each pose once, in time order, for de-skew.
-    const bool newer = history_count_ == 0 || estimate_.stamp_ns > history_[(history_next_ + kHistory - 1) % kHistory].stamp_ns;
-    if (!newer) continue;
-    history_[history_next_] = {estimate_.stamp_ns, {estimate_.x_m, estimate_.y_m, estimate_.z_m, attitude_[0],
-                                                    attitude_[1], estimate_.yaw_rad}};
-    history_next_ = (history_next_ + 1) % kHistory;
-    history_count_ = std::min(history_count_ + 1, kHistory);
   }
-  output_.publish(context, estimate_);
+  CanControlState drives{};
+  if (feedback_ != nullptr && feedback_->read(context, drives)) {
+    // What the drives measured, as of the control task's last period.
+    observe(OdometrySourceId::kWheelInertial,
+            wheels_.step(context.time_ns, {drives.measured_speed_mps, 0, gyro_z_radps_}, roll_rad_, pitch_rad_));
+  }
+  if (mux_.update(context.time_ns)) keep_output();
+
+  if (last_step_ns_ >= 0) {
+    const double dt_s = static_cast<double>(context.time_ns - last_step_ns_) * 1e-9;
+    for (std::size_t i = 0; i < nav::kOdometrySources; ++i) {
+      const std::uint16_t flags = mux_.flags(static_cast<OdometrySourceId>(i));
+      record_[i].followed_s += mux_.has_pose() && static_cast<std::size_t>(mux_.followed()) == i ? dt_s : 0.0;
+      record_[i].flagged_s += flags != 0 ? dt_s : 0.0;
+      record_[i].flags_seen |= flags;
+    }
+  }
+  last_step_ns_ = context.time_ns;
+
+  PoseEstimate estimate{};
+  if (mux_.has_pose()) {
+    static constexpr drivers::OdometrySource kDatagramSource[nav::kOdometrySources] = {
+        drivers::OdometrySource::kWheel, drivers::OdometrySource::kLio, drivers::OdometrySource::kVio};
+    const nav::OdometrySample& p = mux_.pose();
+    estimate = {p.x_m, p.y_m, p.z_m, p.yaw_rad, p.stamp_ns,
+                static_cast<std::uint32_t>(kDatagramSource[static_cast<std::size_t>(mux_.followed())]), 0};
+  }
+  output_.publish(context, estimate);
+  OdometryHealth health{};
+  for (std::size_t i = 0; i < nav::kOdometrySources; ++i) health.flags[i] = mux_.flags(static_cast<OdometrySourceId>(i));
+  health.followed = static_cast<std::uint8_t>(mux_.followed());
+  health.has_pose = mux_.has_pose() ? 1 : 0;
+  health.switches = mux_.switches();
+  health.dropped = static_cast<std::uint32_t>(mux_.dropped());
+  health_.publish(context, health);
 }
 
 bool OdometryIngestTask::sensor_pose_at(std::int64_t sensor_time_ns, drivers::Pose3& pose) {

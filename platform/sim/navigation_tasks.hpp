@@ -11,7 +11,10 @@
 #include "drivers/odometry_datagram.hpp"
 #include "drivers/scan_assembler.hpp"
 #include "drivers/sensor_motion.hpp"
+#include "nav/odometry_mux.hpp"
 #include "nav/route_follower.hpp"
+#include "nav/wheel_inertial_odometry.hpp"
+#include "platform/control/can_control_state.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/robot_sim.hpp"
 #include "platform/sim/world.hpp"
@@ -46,19 +49,39 @@ struct DriveState {
   std::uint32_t done;
 };
 
-// Decodes odometry datagrams and follows the lidar-inertial source while it is fresh and
-// not degraded; without it, dead-reckons from its last pose with wheel speed and gyro, so
-// the estimate never jumps to another source's frame (the multiplexer proper, with its
-// confidence checks, comes with the health monitor). Keeps a short history of the base's
-// pose from which every lidar's scans are de-skewed.
+// The odometry sources' health as the multiplexer judged them at the task's step.
+struct OdometryHealth {
+  std::uint16_t flags[nav::kOdometrySources];  // nav::odometry_flag bits, by nav::OdometrySourceId
+  std::uint8_t followed;                        // nav::OdometrySourceId
+  std::uint8_t has_pose;
+  std::uint32_t switches;
+  std::uint32_t dropped;  // datagrams out of order
+};
+
+// Decodes odometry datagrams — the IMU, the external LIO and VIO, and for a legged robot its
+// controller's leg odometry — integrates Talus's own wheel-inertial source from the drives'
+// feedback (or those leg speeds) and the gyro, and lets the multiplexer (nav/odometry_mux)
+// judge the three and choose the one to follow. Publishes the pose and the sources' health,
+// and keeps a short history of the base's pose from which every lidar's scans are de-skewed.
 class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
  public:
-  OdometryIngestTask(rt::Journal& journal, rt::LiveSource* source);
+  OdometryIngestTask(rt::Journal& journal, const nav::OdometryMuxConfig& config, rt::LiveSource* source);
+  // The drives' measured twist for the wheel-inertial source; without it (a legged robot)
+  // the body speed the wheel datagrams carry.
+  void use_drive_feedback(const rt::RecordedChannel<CanControlState>& feedback) noexcept { feedback_ = &feedback; }
   void step(const rt::TaskContext& context) override;
   // The base's pose (the sensor clock is the odometry's).
   bool sensor_pose_at(std::int64_t sensor_time_ns, drivers::Pose3& pose) override;
   rt::RecordedChannel<PoseEstimate>& output() noexcept { return output_; }
+  const rt::RecordedChannel<OdometryHealth>& health() const noexcept { return health_; }
   std::uint64_t malformed() const noexcept { return malformed_; }
+  // Over the run: how long each source was followed and flagged, and every flag it showed.
+  struct SourceRecord {
+    double followed_s = 0, flagged_s = 0;
+    std::uint16_t flags_seen = 0;
+  };
+  const std::array<SourceRecord, nav::kOdometrySources>& record() const noexcept { return record_; }
+  std::uint32_t switches() const noexcept { return mux_.switches(); }
 
  private:
   static constexpr std::size_t kHistory = 256;  // 2.5 s at the fastest source's 100 Hz
@@ -66,15 +89,20 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
     std::int64_t stamp_ns;
     drivers::Pose3 base;
   };
+  void observe(nav::OdometrySourceId source, const nav::OdometrySample& sample) noexcept;
+  void keep_output() noexcept;
   rt::InputPort port_;
+  const rt::RecordedChannel<CanControlState>* feedback_ = nullptr;
+  nav::OdometryMux mux_;
+  nav::WheelInertialOdometry wheels_;
   std::array<Stamped, kHistory> history_{};
   std::size_t history_count_ = 0, history_next_ = 0;
-  double gyro_z_radps_ = 0;
-  std::array<double, 2> attitude_{};  // roll, pitch of the last LIO pose
-  std::int64_t last_lio_ns_ = -1, last_wheel_ns_ = -1;
+  double gyro_z_radps_ = 0, roll_rad_ = 0, pitch_rad_ = 0;  // the IMU's latest
   std::uint64_t malformed_ = 0;
-  PoseEstimate estimate_{};
+  std::int64_t last_step_ns_ = -1;
+  std::array<SourceRecord, nav::kOdometrySources> record_{};
   rt::RecordedChannel<PoseEstimate> output_;
+  rt::RecordedChannel<OdometryHealth> health_;
 };
 
 // Every lidar of the robot: its packets (stream "lidar/FRAME"), decoded, assembled into

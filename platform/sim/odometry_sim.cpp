@@ -8,6 +8,7 @@ namespace talus::platform::sim {
 namespace {
 constexpr double kGravityMps2 = 9.80665;
 constexpr std::uint64_t kOdometryStream = 102;  // the odometry's own stream of the run's seed
+constexpr std::uint64_t kVioStream = 103;
 
 DatagramBytes encoded(const drivers::OdometryDatagram& d) {
   DatagramBytes bytes;
@@ -16,7 +17,8 @@ DatagramBytes encoded(const drivers::OdometryDatagram& d) {
 }
 }  // namespace
 
-OdometrySim::OdometrySim(const OdometryNoise& noise, std::uint64_t seed) : noise_(noise), random_(seed, kOdometryStream) {}
+OdometrySim::OdometrySim(const OdometryNoise& noise, std::uint64_t seed, bool wheels)
+    : noise_(noise), random_(seed, kOdometryStream), wheels_(wheels), vio_random_(seed, kVioStream) {}
 
 void OdometrySim::integrate_wheels(double dt_s, const RobotSim& robot) {
   if (!started_) {
@@ -107,6 +109,54 @@ bool OdometrySim::lio(std::int64_t time_ns, const RobotSim& robot, const World& 
   d.position_variance_m2 = sigma * sigma;
   d.yaw_variance_rad2 = 0.01 * sigma * sigma;
   d.sequence = lio_seq_++;
+  out = encoded(d);
+  return true;
+}
+
+void OdometrySim::integrate_vio(double dt_s, const RobotSim& robot) {
+  const TruePose& p = robot.pose();
+  const nav::Pose2D now{p.x_m, p.y_m, p.yaw_rad};
+  if (!vio_started_) {
+    vio_started_ = true;
+    vio_pose_ = vio_origin_ = vio_last_true_ = now;
+    vio_origin_z_m_ = p.z_m;
+    return;
+  }
+  const double keep = std::exp(-dt_s / noise_.vio_drift_time_s), fresh = std::sqrt(1.0 - keep * keep);
+  vio_scale_ = keep * vio_scale_ + fresh * vio_random_.normal();
+  vio_bias_ = keep * vio_bias_ + fresh * vio_random_.normal();
+  // The true step in the body frame, scaled, turned by the true turn plus the bias.
+  nav::Pose2D step = nav::relative(vio_last_true_, now);
+  const double scale = 1.0 + noise_.vio_scale_error * vio_scale_;
+  step = {scale * step.x_m, scale * step.y_m,
+          std::remainder(step.yaw_rad, 2.0 * std::numbers::pi) + noise_.vio_yaw_rate_bias_radps * vio_bias_ * dt_s};
+  vio_pose_ = nav::compose(vio_pose_, step);
+  vio_last_true_ = now;
+}
+
+bool OdometrySim::vio(std::int64_t time_ns, const RobotSim& robot, const World& world, DatagramBytes& out) {
+  const TruePose& p = robot.pose();
+  const bool dusty = world.surface(p.x_m, p.y_m).dust_density > 0;
+  if (dusty && vio_random_.unit() < noise_.vio_dust_dropout) return false;
+  const nav::Pose2D own = nav::relative(vio_origin_, vio_pose_);  // in its frame: where it started
+  drivers::OdometryDatagram d;
+  d.source = drivers::OdometrySource::kVio;
+  d.degraded = dusty;
+  d.stamp_ns = static_cast<std::uint64_t>(time_ns);
+  d.x_m = own.x_m;
+  d.y_m = own.y_m;
+  d.z_m = p.z_m - vio_origin_z_m_;
+  d.roll_rad = p.roll_rad;
+  d.pitch_rad = p.pitch_rad;
+  d.yaw_rad = std::remainder(own.yaw_rad, 2.0 * std::numbers::pi);
+  d.vx_mps = robot.speed_mps();
+  d.vy_mps = robot.lateral_mps();
+  d.wz_radps = robot.yaw_rate_radps();
+  // Its local accuracy: an estimator in a frame of its own reports no absolute uncertainty.
+  const double sigma = dusty ? 0.5 : 0.02;
+  d.position_variance_m2 = sigma * sigma;
+  d.yaw_variance_rad2 = 1e-4;
+  d.sequence = vio_seq_++;
   out = encoded(d);
   return true;
 }

@@ -7,6 +7,7 @@
 
 #include "platform/config/navigation_config.hpp"
 #include "platform/config/planning_config.hpp"
+#include "platform/config/odometry_config.hpp"
 #include "platform/config/recovery_config.hpp"
 #include "platform/sim/costmap_render.hpp"
 #include "platform/config/schedule_config.hpp"
@@ -113,7 +114,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   const bool live = platform_ != nullptr;
 
   // Tasks, in the order their streams are declared (a log's stream table follows it).
-  odometry_ = std::make_unique<OdometryIngestTask>(journal, live ? &platform_->odometry() : nullptr);
+  odometry_ = std::make_unique<OdometryIngestTask>(journal, parse_odometry_config(navigation.text, navigation.file, robot_),
+                                                   live ? &platform_->odometry() : nullptr);
   const std::int64_t lidar_period_ns = schedule_.tasks[*schedule_.find_task("lidar_ingest")].period_ns;
   std::vector<rt::LiveSource*> lidar_sources;
   for (std::size_t unit = 0; live && unit < robot_.lidars.size(); ++unit) lidar_sources.push_back(&platform_->lidar(unit));
@@ -146,6 +148,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   can_control_ = std::make_unique<CanControlTask>(journal, robot_, can_period_ns, drive_->output(),
                                                   live ? platform_->can_received() : nullptr,
                                                   live ? platform_->can_transmit() : nullptr);
+  if (robot_.can) odometry_->use_drive_feedback(can_control_->output());
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
@@ -155,6 +158,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
+  can_control_->output().let().reserve(rt::let_depth(schedule_, "can_control", {"odometry_ingest"}));
   local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
   health_->report().let().reserve(rt::let_depth(schedule_, rt::HealthTask::kName, {HealthMonitorTask::kName}));
 
@@ -272,6 +276,32 @@ std::string SimApp::summary_fields() const {
                 scripted_ ? "scripted" : "planned", plans.plans, plans.nothing_safe, plans.no_route,
                 primitives_->primitives());
   text += buffer;
+  // The odometry sources: how long each was followed and flagged, and for what.
+  const auto& sources = odometry_->record();
+  const auto per_source = [&](const char* key, const auto& value) {
+    text += std::string(",\n  \"") + key + "\": {";
+    for (std::size_t i = 0; i < nav::kOdometrySources; ++i) {
+      text += std::string(i > 0 ? ", " : "") + "\"" + nav::to_string(static_cast<nav::OdometrySourceId>(i)) +
+              "\": " + value(sources[i]);
+    }
+    text += "}";
+  };
+  const auto seconds = [](double s) {
+    char number[32];
+    std::snprintf(number, sizeof number, "%.2f", s);
+    return std::string(number);
+  };
+  text += ",\n  \"odometry_switches\": " + std::to_string(odometry_->switches());
+  per_source("odometry_followed_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.followed_s); });
+  per_source("odometry_flagged_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.flagged_s); });
+  per_source("odometry_flags_seen", [](const OdometryIngestTask::SourceRecord& r) {
+    std::string names = "[";
+    for (std::size_t bit = 0; bit < nav::odometry_flag::kCount; ++bit) {
+      if ((r.flags_seen & (1u << bit)) == 0) continue;
+      names += std::string(names.size() > 1 ? ", " : "") + "\"" + nav::odometry_flag::name(bit) + "\"";
+    }
+    return names + "]";
+  });
   // The health monitor: what troubled it, what it tried, how that went, and a safe stop.
   const nav::HealthDecision& health = health_monitor_->decision();
   text += ",\n  \"troubles\": {";
@@ -319,6 +349,16 @@ std::string SimApp::report() const {
     std::snprintf(line, sizeof line, "  critical failure: %s at t=%.1f s, (%.2f, %.2f): %s\n", to_string(f.kind),
                   f.time_s, f.x_m, f.y_m, f.detail.data());
     text += line;
+  }
+  if (odometry_->switches() > 0) {
+    std::snprintf(line, sizeof line, "  odometry: %" PRIu32 " switches; followed", odometry_->switches());
+    text += line;
+    for (std::size_t i = 0; i < nav::kOdometrySources; ++i) {
+      std::snprintf(line, sizeof line, "%s %s %.1f s", i > 0 ? "," : "",
+                    nav::to_string(static_cast<nav::OdometrySourceId>(i)), odometry_->record()[i].followed_s);
+      text += line;
+    }
+    text += "\n";
   }
   const nav::HealthDecision& health = health_monitor_->decision();
   if (health.recoveries > 0) {

@@ -10,7 +10,8 @@ namespace talus::platform::sim {
 SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   const ConfigReader r(text, file);
   const YAML::Node& root = r.root();
-  r.allow_only(root, "", {"seed", "physics_hz", "threads", "run_ahead", "lidar", "wheel_odometry", "imu", "lio", "recorder", "health"});
+  r.allow_only(root, "", {"seed", "physics_hz", "threads", "run_ahead", "lidar", "wheel_odometry", "imu", "lio", "vio", "recorder",
+                           "health"});
   constexpr double kDeg = std::numbers::pi / 180.0;
   SimConfig c;
   c.text = text;
@@ -51,6 +52,14 @@ SimConfig parse_sim_config(const std::string& text, const std::string& file) {
   c.odometry.lio_dropout = r.required_in_range<double>(lio, "dropout", "lio", 0, 1);
   c.odometry.lio_jump_every_s = r.required_in_range<double>(lio, "jump_every_s", "lio", 0, 1e6);
   c.odometry.lio_jump_m = r.required_in_range<double>(lio, "jump_m", "lio", 0, 100);
+
+  const YAML::Node vio = r.map(root, "vio", "");
+  r.allow_only(vio, "vio", {"rate_hz", "scale_error", "yaw_rate_bias_degps", "drift_time_s", "dust_dropout"});
+  c.odometry.vio_rate_hz = r.required_in_range<double>(vio, "rate_hz", "vio", 1, 200);
+  c.odometry.vio_scale_error = r.required_in_range<double>(vio, "scale_error", "vio", 0, 0.5);
+  c.odometry.vio_yaw_rate_bias_radps = r.required_in_range<double>(vio, "yaw_rate_bias_degps", "vio", 0, 10) * kDeg;
+  c.odometry.vio_drift_time_s = r.required_in_range<double>(vio, "drift_time_s", "vio", 0.1, 1e6);
+  c.odometry.vio_dust_dropout = r.required_in_range<double>(vio, "dust_dropout", "vio", 0, 1);
 
   c.health = parse_escalation_config(r);
   return c;

@@ -14,6 +14,10 @@ struct OdometryNoise {
   double lio_rate_hz = 10, lio_noise_m = 0.02, lio_dust_noise_m = 0.5, lio_dust_dropout = 0.5;
   double lio_dropout = 0.0, lio_jump_every_s = 0.0, lio_jump_m = 0.0;
   double lio_noise_time_s = 2.0;  // correlation time of the LIO's error (0: white)
+  // The VIO's error is in its motion, not its pose: a scale error and a yaw-rate bias, each
+  // wandering (Gauss-Markov) with drift_time_s, so its pose drifts smoothly away.
+  double vio_rate_hz = 20, vio_scale_error = 0.01, vio_yaw_rate_bias_radps = 0.002, vio_drift_time_s = 30;
+  double vio_dust_dropout = 0.8;
 };
 
 struct SimConfig {

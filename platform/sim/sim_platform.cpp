@@ -18,7 +18,7 @@ constexpr double kMovingMps = 0.05;
 SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed)
     : world_(world),
       robot_(world, robot, world.info().start),
-      odometry_sim_(config.odometry, seed),
+      odometry_sim_(config.odometry, seed, !robot.can.has_value()),
       physics_dt_s_(1.0 / config.physics_hz),
       physics_dt_ns_(static_cast<std::int64_t>(1e9 / config.physics_hz)),
       kinematics_(robot),

@@ -36,6 +36,7 @@ talus_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS talus_
 talus_test(cost_to_go_test SOURCES cost_to_go_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(local_planner_test SOURCES local_planner_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(recovery_test SOURCES recovery_test.cpp LIBS talus_nav)
+talus_test(odometry_mux_test SOURCES odometry_mux_test.cpp LIBS talus_nav)
 talus_test(health_monitor_test SOURCES health_monitor_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 # Closed loop in planned mode: minutes under AddressSanitizer, and the planners' tasks run
 # under it anyway in every scripted mission of sim_scenario_test.

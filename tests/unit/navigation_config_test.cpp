@@ -4,6 +4,7 @@
 // and a bad value stopping start-up with file, line and key; the health monitor's
 // recovery ladders as shipped, and a behaviour it does not have refused the same way.
 #include "platform/config/navigation_config.hpp"
+#include "platform/config/odometry_config.hpp"
 #include "platform/config/recovery_config.hpp"
 
 #include <gtest/gtest.h>
@@ -98,6 +99,36 @@ TEST(NavigationConfig, ARecoveryTheMonitorDoesNotHaveNamesFileLineAndKey) {
     EXPECT_EQ(e.error().where.line, line);
     EXPECT_EQ(e.error().key, "recovery.ladder.no_progress[1].recovery");
     EXPECT_NE(std::string(e.what()).find("'reboot'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NavigationConfig, TheShippedOdometryChecksWidenTheRobotsLimits) {
+  const nav::OdometryMuxConfig c = parse_odometry_config(read_config_text(kFile), kFile, husky());
+  EXPECT_EQ(c.preference[0], nav::OdometrySourceId::kLio);
+  EXPECT_EQ(c.preference[1], nav::OdometrySourceId::kVio);
+  EXPECT_EQ(c.preference[2], nav::OdometrySourceId::kWheelInertial);
+  // The Husky: 1 m/s, 1 m/s^2 and 90 deg/s, each doubled plus its noise margin.
+  EXPECT_DOUBLE_EQ(c.max_speed_mps, 2.5);
+  EXPECT_DOUBLE_EQ(c.max_acceleration_mps2, 7.0);
+  EXPECT_NEAR(c.max_yaw_rate_radps, 210 * 3.14159265358979 / 180, 1e-9);
+  EXPECT_DOUBLE_EQ(c.recover_s, 2.0);
+  EXPECT_DOUBLE_EQ(c.glide_mps, 0.05);
+}
+
+TEST(NavigationConfig, AnOdometrySourceNamedTwiceNamesFileLineAndKey) {
+  std::string text = read_config_text(kFile);
+  const std::string good = "preference: [lio, vio, wheel_inertial]";
+  const auto at = text.find(good);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, good.size(), "preference: [lio, vio, lio]");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  try {
+    parse_odometry_config(text, "navigation.yaml", husky());
+    FAIL() << "accepted the LIO twice";
+  } catch (const ConfigException& e) {
+    EXPECT_EQ(e.error().where.line, line);
+    EXPECT_EQ(e.error().key, "odometry.preference[2]");
+    EXPECT_NE(std::string(e.what()).find("'lio' is named twice"), std::string::npos) << e.what();
   }
 }
 

@@ -1,5 +1,6 @@
 // The simulated odometry sources: wheel odometry drifts by its scale error and is blind to
-// slip, the LIO jumps by its configured relocalisation and degrades in dust.
+// slip, the LIO jumps by its configured relocalisation and degrades in dust, the VIO
+// drifts smoothly in a frame of its own.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,14 +18,14 @@ using talus::drivers::OdometryDatagram;
 using talus::drivers::OdometrySource;
 
 struct Drive {
-  std::vector<OdometryDatagram> wheel, lio;
+  std::vector<OdometryDatagram> wheel, lio, vio;
 };
 
-// Drives the Husky straight at 1 m/s for `seconds`, collecting the datagrams.
+// Drives the Husky straight at 1 m/s for `seconds` from `start`, collecting the datagrams.
 Drive drive(const talus::platform::sim::World& world, const talus::platform::sim::OdometryNoise& noise,
-            double seconds) {
-  talus::platform::sim::RobotSim robot(world, talus::platform::load_robot_config("husky"), {0, 0, 0});
-  talus::platform::sim::OdometrySim odometry(noise, 1);
+            double seconds, talus::platform::sim::Pose2 start = {0, 0, 0}, bool wheels = true) {
+  talus::platform::sim::RobotSim robot(world, talus::platform::load_robot_config("husky"), start);
+  talus::platform::sim::OdometrySim odometry(noise, 1, wheels);
   Drive out;
   constexpr std::int64_t kStepNs = 5'000'000;
   for (std::int64_t t = kStepNs; t <= static_cast<std::int64_t>(seconds * 1e9); t += kStepNs) {
@@ -34,6 +35,7 @@ Drive drive(const talus::platform::sim::World& world, const talus::platform::sim
       ASSERT_EQ(talus::drivers::decode(bytes, d), talus::drivers::DatagramError::kNone);
       if (d.source == OdometrySource::kWheel) out.wheel.push_back(d);
       if (d.source == OdometrySource::kLio) out.lio.push_back(d);
+      if (d.source == OdometrySource::kVio) out.vio.push_back(d);
     });
   }
   return out;
@@ -101,16 +103,45 @@ TEST(OdometrySim, LioJumpsByItsRelocalisationStep) {
   EXPECT_NEAR(offset(25), 1.5, 1e-9);   // t = 2.6 s: one jump of 1.5 m
 }
 
-TEST(OdometrySim, LioDegradesAndDropsOutInDust) {
+TEST(OdometrySim, LioAndVioDegradeAndDropOutInDust) {
   talus::testing::AnalyticWorld dusty([](double, double) { return 0.0f; }, {0.0, 0.0, 0.2}, 3.0);
   talus::platform::sim::OdometryNoise noise = quiet();
   noise.lio_dust_dropout = 0.5;
+  noise.vio_dust_dropout = 0.8;
   const Drive d = drive(dusty, noise, 10.0);
-  std::size_t clear = 0, degraded = 0;
-  for (const auto& p : d.lio) (p.degraded ? degraded : clear) += 1;
-  // About 3.5 s clear (35 poses at 10 Hz) and 6.5 s in dust, half of those 65 delivered.
-  EXPECT_NEAR(static_cast<double>(clear), 35.0, 2.0);
-  EXPECT_NEAR(static_cast<double>(degraded), 32.0, 10.0);
+  const auto count = [](const std::vector<OdometryDatagram>& poses) {
+    std::pair<double, double> clear_degraded{0, 0};
+    for (const auto& p : poses) (p.degraded ? clear_degraded.second : clear_degraded.first) += 1;
+    return clear_degraded;
+  };
+  // About 3.5 s clear and 6.5 s in dust. The LIO at 10 Hz: 35 poses, then half of 65; the
+  // VIO at 20 Hz: 70, then a fifth of 130.
+  const auto [lio_clear, lio_degraded] = count(d.lio);
+  EXPECT_NEAR(lio_clear, 35.0, 2.0);
+  EXPECT_NEAR(lio_degraded, 32.0, 10.0);
+  const auto [vio_clear, vio_degraded] = count(d.vio);
+  EXPECT_NEAR(vio_clear, 70.0, 3.0);
+  EXPECT_NEAR(vio_degraded, 26.0, 12.0);
+}
+
+TEST(OdometrySim, VioDriftsSmoothlyInAFrameOfItsOwn) {
+  // Starting at (3, 4) facing +y: the VIO starts at its own origin facing its +x.
+  talus::testing::AnalyticWorld flat([](double, double) { return 0.0f; });
+  talus::platform::sim::OdometryNoise noise = quiet();
+  noise.vio_scale_error = 0.01;
+  const Drive d = drive(flat, noise, 10.5, {3, 4, std::acos(0.0)}, false);
+  EXPECT_TRUE(d.wheel.empty());  // a robot with CAN drives reports none: Talus reads its drives
+  ASSERT_EQ(d.vio.size(), 211u);  // at the first step, then at 20 Hz
+  EXPECT_NEAR(d.vio.front().x_m, 0.0, 0.01);
+  const double travelled_m = d.lio.back().y_m - 4.0;  // the quiet LIO is the truth, in the world's frame
+  EXPECT_NEAR(d.vio.back().x_m / travelled_m, 1.0, 0.03);  // 3 sigma of its 1 % scale error
+  EXPECT_NEAR(d.vio.back().y_m, 0.0, 0.05);
+  // Its error is in its motion: at a steady 1 m/s, its speed from pose to pose stays
+  // within its scale error of 1 m/s — no jitter to mistake for acceleration.
+  for (std::size_t i = 40; i < d.vio.size(); ++i) {
+    const double speed = std::hypot(d.vio[i].x_m - d.vio[i - 1].x_m, d.vio[i].y_m - d.vio[i - 1].y_m) / 0.05;
+    EXPECT_NEAR(speed, 1.0, 0.03) << i;
+  }
 }
 
 }  // namespace
