@@ -117,6 +117,8 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   wall_follow_m: 4.0         # wall follow: this far along the nearest wall ...
   wall_distance_m: 0.5       # ... this far from it (lethal cells count the footprint already)
   time_limit_s: {clear_maps: 5, backtrack: 15, max_clearance: 10, wall_follow: 20}
+  blind_s: 10.0              # no costmap this long (every lidar silent): safe stop
+  drives_down_s: 10.0        # a drive out of operation this long: safe stop
   ladder:                    # per trouble, the behaviours in turn; spent, the robot stops safely
     nothing_safe:            # no clear_maps: forgetting what was seen where the lidars are blind
                              # holds a robot that memory lets move (the X-Maxx on rough)

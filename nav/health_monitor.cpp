@@ -32,6 +32,8 @@ const char* to_string(StopReason reason) noexcept {
     case StopReason::kNone: return "none";
     case StopReason::kLadderSpent: return "every recovery tried";
     case StopReason::kTaskHealth: return "task health";
+    case StopReason::kBlind: return "blind";
+    case StopReason::kDrivesDown: return "drives down";
   }
   return "?";
 }
@@ -48,14 +50,15 @@ const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
   last_pose_ = in.pose;
   if (decision_.mode == NavMode::kSafeStop) return decision_;
   if (in.tasks_at_safe_stop) {
-    decision_.mode = NavMode::kSafeStop;
-    decision_.stop = StopReason::kTaskHealth;
-    decision_.behaviour = Recovery::kNone;
-    decision_.hold = true;
-    decision_.since_ns = in.time_ns;
+    stop(StopReason::kTaskHealth, in.time_ns);
     return decision_;
   }
   if (in.route_done) return decision_;
+  if (blind_since_ns_ >= 0 || drives_down_since_ns_ >= 0) {
+    // An input is missing: its own watch answers that, not a recovery behaviour.
+    restart_watch();
+    return decision_;
+  }
 
   if (decision_.mode == NavMode::kNominal) {
     trail_.record(in.pose);
@@ -70,6 +73,43 @@ const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
   }
   const int verdict = judge(in);
   if (verdict != 0) end(verdict > 0, in);
+  return decision_;
+}
+
+void HealthMonitor::stop(StopReason reason, std::int64_t time_ns) noexcept {
+  decision_.mode = NavMode::kSafeStop;
+  decision_.stop = reason;
+  decision_.behaviour = Recovery::kNone;
+  decision_.hold = true;
+  decision_.since_ns = time_ns;
+}
+
+const HealthDecision& HealthMonitor::watch(const InputHealth& in) noexcept {
+  if (decision_.mode == NavMode::kSafeStop) return decision_;
+  // An episode begins once the input has been missing for longer than it may be.
+  const auto missing_for = [&](std::int64_t& since, bool missing, std::int64_t from_ns, double limit_s,
+                               std::uint32_t& episodes) {
+    if (!missing) {
+      since = -1;
+      return false;
+    }
+    if (since < 0) {
+      since = from_ns;
+      ++episodes;
+    }
+    return seconds(in.time_ns - since) >= limit_s;
+  };
+  // Blind: a costmap comes every scan (0.1 s); older than twice that, none came.
+  constexpr std::int64_t kScanGapNs = 200'000'000;
+  const bool blind = in.costmap_stamp_ns >= 0 && in.time_ns - in.costmap_stamp_ns > kScanGapNs;
+  if (missing_for(blind_since_ns_, blind, in.costmap_stamp_ns, config_.blind_s, decision_.blind)) {
+    stop(StopReason::kBlind, in.time_ns);
+  }
+  drives_seen_ = drives_seen_ || in.drives_enabled;
+  if (missing_for(drives_down_since_ns_, drives_seen_ && !in.drives_enabled, in.time_ns, config_.drives_down_s,
+                  decision_.drives_down)) {
+    stop(StopReason::kDrivesDown, in.time_ns);
+  }
   return decision_;
 }
 
@@ -109,10 +149,7 @@ void HealthMonitor::start(Trouble trouble, const HealthInput& in) noexcept {
   decision_.since_ns = in.time_ns;
   restart_watch();
   if (next == Recovery::kNone) {
-    decision_.mode = NavMode::kSafeStop;
-    decision_.stop = StopReason::kLadderSpent;
-    decision_.behaviour = Recovery::kNone;
-    decision_.hold = true;
+    stop(StopReason::kLadderSpent, in.time_ns);
     return;
   }
   decision_.mode = NavMode::kRecovering;

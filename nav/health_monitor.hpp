@@ -27,6 +27,13 @@
 // half-turn, 24 backtracks each reset by the circle's travel). A safe stop — a ladder spent, or the task health at safe stop — is
 // for good: the robot is held where it is.
 //
+// Between plans the monitor also watches its inputs (watch()): the newest costmap's age
+// and the drives. Blind — no costmap for blind_s (every lidar silent) — or drives down —
+// not every drive in operation for drives_down_s after they first were — stops the robot
+// for good too. Shorter gaps are someone else's to ride out: the tracker stops on a plan
+// older than its max_age_s, the CiA 402 master stops and re-enables the drives; the monitor
+// counts each episode.
+//
 // Sized at construction; step() allocates nothing.
 #include <array>
 #include <cstddef>
@@ -60,10 +67,12 @@ struct HealthMonitorConfig {
   double underneath_m = 0.3;     // the footprint's half width: no obstacle is looked for closer
   std::array<double, kRecoveries> time_limit_s = {5.0, 15.0, 10.0, 20.0};  // [recovery - 1]
   Ladders ladders;
+  double blind_s = 10.0;
+  double drives_down_s = 10.0;
 };
 
 enum class NavMode : std::uint8_t { kNominal = 0, kRecovering = 1, kSafeStop = 2 };
-enum class StopReason : std::uint8_t { kNone = 0, kLadderSpent = 1, kTaskHealth = 2 };
+enum class StopReason : std::uint8_t { kNone = 0, kLadderSpent = 1, kTaskHealth = 2, kBlind = 3, kDrivesDown = 4 };
 const char* to_string(NavMode mode) noexcept;
 const char* to_string(StopReason reason) noexcept;
 
@@ -80,6 +89,13 @@ struct HealthInput {
   bool tasks_at_safe_stop = false;  // the task health (rt/watchdog.hpp) has reached safe stop
 };
 
+// What the monitor watches between plans.
+struct InputHealth {
+  std::int64_t time_ns = 0;
+  std::int64_t costmap_stamp_ns = -1;  // the newest short-range costmap's; -1: none yet
+  bool drives_enabled = true;          // every drive in operation (always, without CAN drives)
+};
+
 // Plain data: the monitor's decision is recorded and replayed like any task's output.
 struct HealthDecision {
   NavMode mode = NavMode::kNominal;
@@ -93,6 +109,8 @@ struct HealthDecision {
   std::uint32_t succeeded = 0, failed = 0;
   std::array<std::uint32_t, kTroubles> troubles{};     // how often each was seen, [trouble - 1]
   std::array<std::uint32_t, kRecoveries> started{};    // each behaviour, [recovery - 1]
+  std::uint32_t blind = 0;        // episodes without a fresh costmap for longer than a scan period
+  std::uint32_t drives_down = 0;  // episodes of a drive out of operation
   std::uint32_t reserved2 = 0;
   RecoveryGoal goal;  // the moving behaviours' field
   std::int64_t since_ns = 0;  // when the behaviour started, or the safe stop
@@ -103,6 +121,8 @@ class HealthMonitor {
   explicit HealthMonitor(const HealthMonitorConfig& config);
 
   const HealthDecision& step(const HealthInput& in) noexcept;
+  // Between plans, at the monitor's rate: blind or drives down too long, a safe stop.
+  const HealthDecision& watch(const InputHealth& in) noexcept;
   const HealthDecision& decision() const noexcept { return decision_; }
   const PoseTrail& trail() const noexcept { return trail_; }
 
@@ -139,6 +159,11 @@ class HealthMonitor {
   double travelled_m_ = 0;  // since the running behaviour started
   Pose2D trouble_at_;       // where the last trouble arose
   Pose2D last_pose_;  // the previous step's
+  // The inputs' watch: since when each has been missing (-1: it is not), and whether the
+  // drives have ever been in operation.
+  std::int64_t blind_since_ns_ = -1, drives_down_since_ns_ = -1;
+  bool drives_seen_ = false;
+  void stop(StopReason reason, std::int64_t time_ns) noexcept;
 };
 
 }  // namespace talus::nav

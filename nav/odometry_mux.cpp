@@ -48,7 +48,7 @@ const char* odometry_flag::name(std::size_t bit) noexcept {
   return bit < kCount ? kNames[bit] : "?";
 }
 
-bool OdometryMux::Source::at(std::int64_t stamp_ns, OdometrySample& out) const noexcept {
+bool OdometryMux::Source::at(std::int64_t stamp_ns, std::int64_t max_gap_ns, OdometrySample& out) const noexcept {
   const OdometrySample* after = nullptr;
   for (std::size_t age = 0; age < count; ++age) {
     const OdometrySample& s = history[(next + kHistory - 1 - age) % kHistory];
@@ -58,6 +58,7 @@ bool OdometryMux::Source::at(std::int64_t stamp_ns, OdometrySample& out) const n
         out = s;
         return true;
       }
+      if (after->stamp_ns - s.stamp_ns > max_gap_ns) return false;
       const double f = static_cast<double>(stamp_ns - s.stamp_ns) / static_cast<double>(after->stamp_ns - s.stamp_ns);
       out = s;
       out.stamp_ns = stamp_ns;
@@ -116,6 +117,7 @@ bool OdometryMux::observe(OdometrySourceId id, const OdometrySample& sample) noe
   if (!following_ || followed_ != id) return false;
   if ((flags & (odometry_flag::kSpeed | odometry_flag::kAcceleration)) != 0) {
     anchor(sample);  // the output holds; the source goes on from here
+    if (id == reference_) rehome();
     return false;
   }
   follow(sample);
@@ -124,7 +126,10 @@ bool OdometryMux::observe(OdometrySourceId id, const OdometrySample& sample) noe
 
 bool OdometryMux::motion(const Source& source, std::int64_t from_ns, std::int64_t to_ns, Motion& out) const noexcept {
   OdometrySample a, b;
-  if ((source.flags & odometry_flag::kTimedOut) != 0 || !source.at(from_ns, a) || !source.at(to_ns, b)) return false;
+  const std::int64_t gap_ns = nanoseconds(config_.timeout_s);
+  if ((source.flags & odometry_flag::kTimedOut) != 0 || !source.at(from_ns, gap_ns, a) || !source.at(to_ns, gap_ns, b)) {
+    return false;
+  }
   const Pose2D m = relative(planar(a), planar(b));
   out = {m.x_m, m.y_m, wrap(m.yaw_rad)};
   return true;
@@ -195,13 +200,14 @@ void OdometryMux::follow(const OdometrySample& sample) noexcept {
   Pose2D p = compose(offset_, planar(sample));
   double z_m = sample.z_m + offset_z_m_;
   if (followed_ == reference_) {
-    // Back onto the reference's own frame, a bounded step at a time.
+    // Back onto where the reference is right, a bounded step at a time.
+    const Pose2D home = compose(home_, planar(sample));
     const double dt_s = seconds(sample.stamp_ns - output_.stamp_ns);
     const double step_m = config_.glide_mps * dt_s, step_rad = config_.glide_radps * dt_s;
-    const double dx = sample.x_m - p.x_m, dy = sample.y_m - p.y_m, off_m = std::hypot(dx, dy);
+    const double dx = home.x_m - p.x_m, dy = home.y_m - p.y_m, off_m = std::hypot(dx, dy);
     const double f = off_m > step_m ? step_m / off_m : 1.0;
-    p = {p.x_m + f * dx, p.y_m + f * dy, p.yaw_rad + std::clamp(wrap(sample.yaw_rad - p.yaw_rad), -step_rad, step_rad)};
-    z_m += std::clamp(sample.z_m - z_m, -step_m, step_m);
+    p = {p.x_m + f * dx, p.y_m + f * dy, p.yaw_rad + std::clamp(wrap(home.yaw_rad - p.yaw_rad), -step_rad, step_rad)};
+    z_m += std::clamp(sample.z_m + home_z_m_ - z_m, -step_m, step_m);
     offset_ = compose(p, relative(planar(sample), {}));
     offset_z_m_ = z_m - sample.z_m;
   }
@@ -218,6 +224,10 @@ bool OdometryMux::update(std::int64_t now_ns) noexcept {
     if (silent) s.flags |= odometry_flag::kTimedOut;
   }
   judge_consistency(now_ns);
+  constexpr std::uint16_t kMisleading = odometry_flag::kSpeed | odometry_flag::kAcceleration | odometry_flag::kInconsistent;
+  if (following_ && followed_ != reference_ && (sources_[index(reference_)].flags & kMisleading) != 0) {
+    reference_misled_ = true;
+  }
 
   if (!following_) {
     // The output frame is the first clean source's, in preference order; one that has
@@ -258,14 +268,15 @@ bool OdometryMux::update(std::int64_t now_ns) noexcept {
   followed_ = *best;
   ++switches_;
   OdometrySample there;
-  if (next.latest().stamp_ns <= output_.stamp_ns) {
-    anchor(next.latest());  // its newest is no newer than the output: the output holds
-  } else if (next.at(output_.stamp_ns, there)) {
-    anchor(there);
+  const bool holds = next.latest().stamp_ns <= output_.stamp_ns;  // its newest is no newer than the output
+  const bool found = !holds && next.at(output_.stamp_ns, nanoseconds(config_.timeout_s), there);
+  anchor(found ? there : next.latest());
+  if (followed_ == reference_ && reference_misled_) rehome();
+  reference_misled_ = false;
+  if (found) {
     follow(next.latest());
-  } else {
-    anchor(next.latest());  // the output is older than its history: carried over as it stands
-    output_.stamp_ns = next.latest().stamp_ns;
+  } else if (!holds) {
+    output_.stamp_ns = next.latest().stamp_ns;  // the output is older than its history: carried over as it stands
   }
   return true;
 }

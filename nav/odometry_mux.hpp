@@ -30,10 +30,13 @@
 //
 // The output's frame is the frame of the first source followed, the most trusted — the
 // lidar-inertial estimator's map, in which the mission's goals are given. Dead reckoning
-// through its outage leaves the output off that frame by whatever the others drifted;
-// once it is followed again the output glides back onto it at no more than glide_mps and
-// glide_degps, so that the goals stay where they are and the pose still never jumps.
-// Preallocated: nothing allocates.
+// through its outage (silent, degraded, uncertain) leaves the output off that frame by
+// whatever the others drifted; once it is followed again the output glides back onto it
+// at no more than glide_mps and glide_degps, so that the goals stay where they are and the
+// pose still never jumps. An outage that was the reference's own fault — it jumped, or
+// the others outvoted it — moved its frame, not the robot: the output then keeps its own
+// and glides back to where the reference stood when it went wrong. Preallocated: nothing
+// allocates.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -122,8 +125,9 @@ class OdometryMux {
     std::uint16_t flags = odometry_flag::kTimedOut;
     std::int64_t clean_since_ns = 0;
     const OdometrySample& latest() const noexcept { return history[(next + kHistory - 1) % kHistory]; }
-    // Interpolated at `stamp_ns`, within the history; false outside it.
-    bool at(std::int64_t stamp_ns, OdometrySample& out) const noexcept;
+    // Interpolated at `stamp_ns`, within the history and between samples no more than
+    // `max_gap_ns` apart (across a silence the motion is unknown); false otherwise.
+    bool at(std::int64_t stamp_ns, std::int64_t max_gap_ns, OdometrySample& out) const noexcept;
   };
   struct Motion {
     double forward_m, left_m, turn_rad;
@@ -135,6 +139,11 @@ class OdometryMux {
   bool may_follow(const Source& source, std::int64_t now_ns) const noexcept;
   // The output, as it stands, becomes `source`'s pose `at` (in its frame).
   void anchor(const OdometrySample& at) noexcept;
+  // The reference's frame moved: where it is right is now where the output is.
+  void rehome() noexcept {
+    home_ = offset_;
+    home_z_m_ = offset_z_m_;
+  }
   void follow(const OdometrySample& sample) noexcept;
 
   OdometryMuxConfig config_;
@@ -143,8 +152,9 @@ class OdometryMux {
   OdometrySourceId reference_ = OdometrySourceId::kLio;  // whose frame the output's is
   bool following_ = false;
   std::int64_t first_update_ns_ = -1;
-  Pose2D offset_;
-  double offset_z_m_ = 0;
+  Pose2D offset_, home_;  // the followed source into the output; the reference's where it is right
+  double offset_z_m_ = 0, home_z_m_ = 0;
+  bool reference_misled_ = false;  // the reference jumped or was outvoted since it was last followed
   OdometrySample output_;
   std::uint32_t switches_ = 0;
   std::uint64_t dropped_ = 0;

@@ -88,7 +88,9 @@ int sim_command(int argc, char** argv) {
                  "world's goals (a cost to go on the mid-range costmap, motion primitives scored on\n"
                  "the short-range one, the chosen one tracked), which does not yet finish every world;\n"
                  "a health monitor answers trouble with recovery behaviours and, once they are spent,\n"
-                 "stops the robot safely (the recovery section of the navigation file).\n"
+                 "stops the robot safely (the recovery section of the navigation file). --faults\n"
+                 "injects sensor, odometry, drive and terrain faults at given times (a fault file:\n"
+                 "platform/sim/fault_script.hpp says what each does).\n"
                  "Writes DIR/summary.json, DIR/run.tlog (replay it with `talus replay`), DIR/map.png,\n"
                  "DIR/hazards.pgm (the platform's ground-truth hazards) and DIR/short_range.png (the\n"
                  "last short-range costmap beside the ground truth).",
@@ -102,13 +104,15 @@ int sim_command(int argc, char** argv) {
                   {"--navigation", "FILE", "the navigation stack's knobs (default config/navigation.yaml)"},
                   {"--schedule", "FILE", "task table (default config/schedule.yaml)"},
                   {"--drive", "scripted|planned", "who drives: the world's script, tracked (default), or the planners"},
+                  {"--faults", "NAME|FILE", "inject faults: a built-in set (config/faults/, e.g. default) or a fault file"},
                   {"--no-verify", "", "skip the replay verification after recording"}});
   if (!cl.parse(argc, argv)) return 0;
   talus::platform::cli::RecordRequest request = recording_request("sim", cl);
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
   talus::platform::sim::add_sim_documents(
       request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), cl.value_or("--sim-config", ""),
-                       cl.value_or("--navigation", ""), cl.value_or("--schedule", ""), cl.value_or("--drive", "scripted")});
+                       cl.value_or("--navigation", ""), cl.value_or("--schedule", ""), cl.value_or("--drive", "scripted"),
+                       cl.value_or("--faults", "")});
   return talus::platform::cli::record_run(request);
 }
 

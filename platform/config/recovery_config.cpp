@@ -14,7 +14,7 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
                {"nothing_safe_s", "no_route_s", "progress_window_s", "progress_fraction", "min_commanded_m",
                 "reset_after_m", "trail_spacing_m", "trail_poses", "clear_rebuild_s", "backtrack_m", "arrive_m",
                 "clearance_drive_m", "clearance_sector_deg", "wall_follow_m", "wall_distance_m", "time_limit_s",
-                "ladder"});
+                "ladder", "blind_s", "drives_down_s"});
   nav::HealthMonitorConfig c;
   c.nothing_safe_s = r.required_in_range<double>(n, "nothing_safe_s", s, 0.1, 60.0);
   c.no_route_s = r.required_in_range<double>(n, "no_route_s", s, 0.1, 60.0);
@@ -32,6 +32,8 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
   c.wall_follow_m = r.required_in_range<double>(n, "wall_follow_m", s, 0.1, 1000.0);
   c.wall_distance_m = r.required_in_range<double>(n, "wall_distance_m", s, 0.0, 10.0);
   c.underneath_m = 0.5 * robot.width_m;
+  c.blind_s = r.required_in_range<double>(n, "blind_s", s, 0.1, 600.0);
+  c.drives_down_s = r.required_in_range<double>(n, "drives_down_s", s, 0.1, 600.0);
 
   const std::string ls = s + ".time_limit_s";
   const YAML::Node limits = r.map(n, "time_limit_s", s);

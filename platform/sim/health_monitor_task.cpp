@@ -45,6 +45,14 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
       local_planner_.forget();
     }
   }
+  if (plans_drive_) {
+    nav::InputHealth inputs;
+    inputs.time_ns = context.time_ns;
+    inputs.costmap_stamp_ns = layer.size() > 0 ? layer.fused().pose.stamp_ns : -1;
+    CanControlState drives{};
+    if (drives_ != nullptr && drives_->read(context, drives)) inputs.drives_enabled = drives.enabled != 0;
+    monitor_.watch(inputs);
+  }
   output_.publish(context, monitor_.decision());
 }
 

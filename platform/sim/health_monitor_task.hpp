@@ -6,8 +6,10 @@
 // the maps it does itself — every layer and the planner's memory are stepped by its own
 // thread (SimApp checks), so between their steps nothing else touches them. Under the
 // scripted drive nothing the planners decide moves the robot: the monitor judges nothing
-// and recovers nothing.
+// and recovers nothing. Every step it also watches its inputs: the newest costmap's age and,
+// with CAN drives, whether every drive is in operation (use_drive_state).
 #include "nav/health_monitor.hpp"
+#include "platform/control/can_control_state.hpp"
 #include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
 #include "platform/sim/planning_tasks.hpp"
@@ -26,6 +28,7 @@ class HealthMonitorTask final : public rt::Task {
                     MidRangeTask& mid_range, LongRangeTask& long_range, LocalPlannerTask& local_planner,
                     const rt::RecordedChannel<rt::HealthReport>& task_health, bool plans_drive);
   void step(const rt::TaskContext& context) override;
+  void use_drive_state(const rt::RecordedChannel<CanControlState>& drives) noexcept { drives_ = &drives; }
 
   const nav::HealthDecision& decision() const noexcept { return monitor_.decision(); }
   rt::RecordedChannel<nav::HealthDecision>& output() noexcept { return output_; }
@@ -37,6 +40,7 @@ class HealthMonitorTask final : public rt::Task {
   LongRangeTask& long_range_;
   LocalPlannerTask& local_planner_;
   const rt::RecordedChannel<rt::HealthReport>& task_health_;
+  const rt::RecordedChannel<CanControlState>* drives_ = nullptr;
   bool plans_drive_;
   std::uint64_t judged_sequence_ = 0;  // the first plan's costmap not yet judged
   rt::RecordedChannel<nav::HealthDecision> output_;

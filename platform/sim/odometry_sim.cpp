@@ -91,14 +91,15 @@ bool OdometrySim::lio(std::int64_t time_ns, const RobotSim& robot, const World& 
   for (double& e : lio_error_) e = keep * e + fresh * random_.normal();
   const bool dusty = world.surface(p.x_m, p.y_m).dust_density > 0;
   if (dusty && random_.unit() < noise_.lio_dust_dropout) return false;
+  if (lio_fault_.silent) return false;
   if (noise_.lio_dropout > 0 && random_.unit() < noise_.lio_dropout) return false;
   const double sigma = dusty ? noise_.lio_dust_noise_m : noise_.lio_noise_m;
   drivers::OdometryDatagram d;
   d.source = drivers::OdometrySource::kLio;
   d.degraded = dusty;
   d.stamp_ns = static_cast<std::uint64_t>(time_ns);
-  d.x_m = p.x_m + lio_offset_x_m_ + sigma * lio_error_[0];
-  d.y_m = p.y_m + lio_offset_y_m_ + sigma * lio_error_[1];
+  d.x_m = p.x_m + lio_offset_x_m_ + lio_fault_.x_m + sigma * lio_error_[0];
+  d.y_m = p.y_m + lio_offset_y_m_ + lio_fault_.y_m + sigma * lio_error_[1];
   d.z_m = p.z_m + sigma * lio_error_[2];
   d.roll_rad = p.roll_rad;
   d.pitch_rad = p.pitch_rad;
@@ -138,7 +139,10 @@ bool OdometrySim::vio(std::int64_t time_ns, const RobotSim& robot, const World& 
   const TruePose& p = robot.pose();
   const bool dusty = world.surface(p.x_m, p.y_m).dust_density > 0;
   if (dusty && vio_random_.unit() < noise_.vio_dust_dropout) return false;
-  const nav::Pose2D own = nav::relative(vio_origin_, vio_pose_);  // in its frame: where it started
+  if (vio_fault_.silent) return false;
+  // In its frame, which is where the robot stood when it started.
+  const nav::Pose2D own =
+      nav::relative(vio_origin_, {vio_pose_.x_m + vio_fault_.x_m, vio_pose_.y_m + vio_fault_.y_m, vio_pose_.yaw_rad});
   drivers::OdometryDatagram d;
   d.source = drivers::OdometrySource::kVio;
   d.degraded = dusty;

@@ -20,10 +20,23 @@ namespace talus::platform::sim {
 
 using DatagramBytes = std::array<std::byte, drivers::kOdometryDatagramBytes>;
 
+// How an injected fault leaves an external estimator: off by this much in the world, or
+// silent (platform/sim/fault_script.hpp).
+struct EstimatorFault {
+  double x_m = 0, y_m = 0;
+  bool silent = false;
+};
+
 class OdometrySim {
  public:
   // `wheels`: whether the robot reports wheel odometry itself (a legged robot's controller does).
   OdometrySim(const OdometryNoise& noise, std::uint64_t seed, bool wheels);
+
+  // The LIO's and the VIO's faults from now on.
+  void set_faults(const EstimatorFault& lio, const EstimatorFault& vio) noexcept {
+    lio_fault_ = lio;
+    vio_fault_ = vio;
+  }
 
   // Called after every physics step; `emit` receives each datagram that fell due.
   template <class Emit>
@@ -71,6 +84,7 @@ class OdometrySim {
   // Its error in x, y, z and yaw, in units of the configured standard deviation.
   std::array<double, 4> lio_error_{};
   std::int64_t next_jump_ns_ = 0;
+  EstimatorFault lio_fault_, vio_fault_;
   // The VIO: its own random stream (so adding it changed no other source's noise), the
   // true pose it last integrated from, its pose in the world and its frame's origin there,
   // and its error's two terms in units of their standard deviations.

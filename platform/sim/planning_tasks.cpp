@@ -37,14 +37,15 @@ LocalPlannerTask::LocalPlannerTask(rt::Journal& journal, const nav::MotionPrimit
 
 void LocalPlannerTask::step(const rt::TaskContext& context) {
   const nav::ShortRangeLayer& layer = short_range_.layer();
+  const nav::HealthDecision nominal{};
+  // The mode every step, costmap or none: a safe stop for want of one ends the mission too.
+  state_.mode = (decision_ != nullptr ? *decision_ : nominal).mode;
   if (layer.size() > 0 && layer.fused().sequence >= next_sequence_) {
     const nav::Costmap& costmap = layer.fused();
     next_sequence_ = costmap.sequence + 1;
     route_.advance(costmap.pose.x_m, costmap.pose.y_m);
     state_.waypoint = static_cast<std::uint32_t>(route_.reached());
-    const nav::HealthDecision nominal{};
     const nav::HealthDecision& decision = decision_ != nullptr ? *decision_ : nominal;
-    state_.mode = decision.mode;
     if (route_.done()) {
       state_.plan = {};
     } else if (decision.hold) {

@@ -10,6 +10,8 @@
 #include "platform/config/odometry_config.hpp"
 #include "platform/config/recovery_config.hpp"
 #include "platform/sim/costmap_render.hpp"
+#include "platform/sim/fault_script.hpp"
+#include "platform/sim/overrun_injector.hpp"
 #include "platform/config/schedule_config.hpp"
 #include "platform/task_wiring.hpp"
 #include "platform/sim/world/hazard_export.hpp"
@@ -104,12 +106,17 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   config_ = parse_sim_config(config.text, config.file);
   robot_ = parse_robot_config(robot.text, robot.file, urdf.text, urdf.file);
   const std::uint64_t seed = header.seed != 0 ? header.seed : config_.seed;
+  std::vector<Fault> faults;  // live only: a replay takes what they did from the log
   if (mode == LiveMode::kReplay) {
     world_info_ = parse_world_spec(world.text, world.file, header.seed).info;
   } else {
     world_ = load_world_text(world.text, world.file, header.seed);
     world_info_ = world_->info();
-    platform_ = std::make_unique<SimPlatform>(*world_, robot_, config_, seed);
+    const RunDocument& document = header.document("faults");
+    std::vector<std::string> tasks;
+    for (const rt::Schedule::Task& t : schedule_.tasks) tasks.push_back(t.name);
+    faults = parse_fault_script(document.text, document.file, robot_, tasks);
+    platform_ = std::make_unique<SimPlatform>(*world_, robot_, config_, seed, faults);
   }
   const bool live = platform_ != nullptr;
 
@@ -153,28 +160,39 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
                                                         health_->report(), !scripted_);
+  if (robot_.can) health_monitor_->use_drive_state(can_control_->output());
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
-  can_control_->output().let().reserve(rt::let_depth(schedule_, "can_control", {"odometry_ingest"}));
+  can_control_->output().let().reserve(rt::let_depth(schedule_, "can_control", {"odometry_ingest", HealthMonitorTask::kName}));
   local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
   health_->report().let().reserve(rt::let_depth(schedule_, rt::HealthTask::kName, {HealthMonitorTask::kName}));
 
-  executive_ = std::make_unique<rt::Executive>(
-      schedule_, tasks_in_schedule_order(schedule_, {{"odometry_ingest", odometry_.get()},
-                                                     {"lidar_ingest", lidar_.get()},
-                                                     {"short_range", short_range_.get()},
-                                                     {"local_planner", local_planner_.get()},
-                                                     {"mid_range_scans", &mid_range_->scans()},
-                                                     {"mid_range", mid_range_.get()},
-                                                     {"long_range", long_range_.get()},
-                                                     {"mid_range_planner", mid_range_planner_.get()},
-                                                     {"drive", drive_.get()},
-                                                     {"can_control", can_control_.get()},
-                                                     {rt::HealthTask::kName, health_.get()},
-                                                     {HealthMonitorTask::kName, health_monitor_.get()}}));
+  std::map<std::string, rt::Task*> by_name = {{"odometry_ingest", odometry_.get()},
+                                              {"lidar_ingest", lidar_.get()},
+                                              {"short_range", short_range_.get()},
+                                              {"local_planner", local_planner_.get()},
+                                              {"mid_range_scans", &mid_range_->scans()},
+                                              {"mid_range", mid_range_.get()},
+                                              {"long_range", long_range_.get()},
+                                              {"mid_range_planner", mid_range_planner_.get()},
+                                              {"drive", drive_.get()},
+                                              {"can_control", can_control_.get()},
+                                              {rt::HealthTask::kName, health_.get()},
+                                              {HealthMonitorTask::kName, health_monitor_.get()}};
+  // A task the fault script makes overrun runs behind its injector.
+  for (auto& [name, task] : by_name) {
+    std::vector<Fault> overruns;
+    for (const Fault& f : faults) {
+      if (f.kind == FaultKind::kTaskOverrun && f.task == name) overruns.push_back(f);
+    }
+    if (overruns.empty()) continue;
+    overruns_.push_back(std::make_unique<OverrunInjector>(*task, std::move(overruns)));
+    task = overruns_.back().get();
+  }
+  executive_ = std::make_unique<rt::Executive>(schedule_, tasks_in_schedule_order(schedule_, by_name));
   health_->attach(*executive_);
   can_control_->attach(*executive_, *schedule_.find_task("can_control"));
 }
@@ -291,6 +309,8 @@ std::string SimApp::summary_fields() const {
     std::snprintf(number, sizeof number, "%.2f", s);
     return std::string(number);
   };
+  text += ",\n  \"faults_injected\": " + std::to_string(platform_->faults().count()) +
+          ",\n  \"faults_not_applicable\": " + std::to_string(platform_->faults().not_applicable());
   text += ",\n  \"odometry_switches\": " + std::to_string(odometry_->switches());
   per_source("odometry_followed_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.followed_s); });
   per_source("odometry_flagged_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.flagged_s); });
@@ -316,8 +336,10 @@ std::string SimApp::summary_fields() const {
   }
   std::snprintf(buffer, sizeof buffer,
                 "},\n  \"recoveries_succeeded\": %" PRIu32 ",\n  \"recoveries_failed\": %" PRIu32
+                ",\n  \"blind_episodes\": %" PRIu32 ",\n  \"drives_down_episodes\": %" PRIu32
                 ",\n  \"safe_stop\": %s,\n  \"safe_stop_reason\": %s,\n  \"safe_stop_time_s\": %.2f",
-                health.succeeded, health.failed, health.mode == nav::NavMode::kSafeStop ? "true" : "false",
+                health.succeeded, health.failed, health.blind, health.drives_down,
+                health.mode == nav::NavMode::kSafeStop ? "true" : "false",
                 json_string(nav::to_string(health.stop)).c_str(),
                 health.mode == nav::NavMode::kSafeStop ? static_cast<double>(health.since_ns) * 1e-9 : 0.0);
   text += buffer;

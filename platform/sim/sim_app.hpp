@@ -66,6 +66,7 @@ class SimApp final : public Application {
   std::unique_ptr<CanControlTask> can_control_;
   std::unique_ptr<rt::HealthTask> health_;
   std::unique_ptr<HealthMonitorTask> health_monitor_;
+  std::vector<std::unique_ptr<rt::Task>> overruns_;  // a fault script's task_overrun injectors
   std::unique_ptr<rt::Executive> executive_;
   bool realtime_ = false;
 };

@@ -21,6 +21,11 @@ void add_sim_documents(RunHeader& header, const SimDocuments& documents) {
   header.add("urdf", robot.urdf_file, robot.urdf_text);
   add_file("navigation", or_default(documents.navigation, "navigation.yaml"));
   header.add("drive", "--drive", documents.drive);
+  if (documents.faults.empty()) {
+    header.add("faults", "--faults", "");
+  } else {
+    add_file("faults", resolve_named_config("faults", documents.faults, "--faults"));
+  }
 }
 
 }  // namespace talus::platform::sim

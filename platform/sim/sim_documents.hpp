@@ -15,10 +15,12 @@ struct SimDocuments {
   std::string navigation;
   std::string schedule;
   std::string drive = "scripted";  // the world's scripted drive, tracked; or "planned"
+  std::string faults;              // built-in fault set (config/faults/) or path; empty: none
 };
 
-// Adds the documents to `header`, the drive as a document of its own ("drive"). Throws
-// ConfigException naming a file it cannot read.
+// Adds the documents to `header`, the drive as a document of its own ("drive"), and the
+// fault script ("faults", empty text without one). Throws ConfigException naming a file it
+// cannot read.
 void add_sim_documents(RunHeader& header, const SimDocuments& documents);
 
 }  // namespace talus::platform::sim

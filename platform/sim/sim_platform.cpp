@@ -15,9 +15,11 @@ constexpr std::int64_t kPathPeriodNs = 100'000'000;  // a path point every 0.1 s
 constexpr double kMovingMps = 0.05;
 }  // namespace
 
-SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed)
-    : world_(world),
-      robot_(world, robot, world.info().start),
+SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed,
+                         const std::vector<Fault>& faults)
+    : world_(world, FaultInjector::areas(faults)),
+      faults_(faults, robot.lidars.size(), robot.can.has_value()),
+      robot_(world_, robot, world.info().start),
       odometry_sim_(config.odometry, seed, !robot.can.has_value()),
       physics_dt_s_(1.0 / config.physics_hz),
       physics_dt_ns_(static_cast<std::int64_t>(1e9 / config.physics_hz)),
@@ -28,7 +30,10 @@ SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const Sim
       drive_sink_(*this),
       due_(kCastBatch),
       cast_pool_(config.threads) {
-  if (robot.can) can_ = std::make_unique<SimulatedDrives>(robot);
+  if (robot.can) {
+    can_ = std::make_unique<SimulatedDrives>(robot);
+    if (auto drive_faults = faults_.drive_faults(); !drive_faults.empty()) can_->faults.emplace(std::move(drive_faults));
+  }
   for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
     lidars_.push_back(std::make_unique<SimulatedLidar>(robot.lidars[unit], config.lidar, seed, unit));
   }
@@ -59,6 +64,9 @@ SimPlatform::~SimPlatform() { stop_thread(); }
 
 BodyCommand SimPlatform::step_drives() {
   can_->network.set_time_ns(time_ns_);
+  if (can_->faults) can_->faults->apply_due(time_ns_, can_->drives);
+  // Bus-off is injected again every step it lasts: the master's restarts do not end it.
+  if (faults_.bus_off()) can_->network.set_state("drives", drivers::CanBusState::kBusOff);
   drivers::cia402::serve_drives(*can_->drive_end, can_->drives, time_ns_);
   for (std::size_t i = 0; i < can_->drives.size(); ++i) {
     const auto velocity = static_cast<std::int32_t>(std::lround(can_->drives[i].velocity()));
@@ -108,6 +116,11 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
         command_ = {d->velocity.speed_mps, d->velocity.lateral_mps, d->velocity.yaw_rate_radps};
       }
     }
+    if (faults_.changes_world(time_ns_)) emit_due_packets();  // cast in the world as it was
+    const bool was_bus_off = faults_.bus_off();
+    faults_.step(time_ns_, physics_dt_s_, robot_.pose(), world_);
+    if (can_ && was_bus_off && !faults_.bus_off()) can_->network.set_state("drives", drivers::CanBusState::kErrorActive);
+    odometry_sim_.set_faults(faults_.estimator(FaultedEstimator::kLio), faults_.estimator(FaultedEstimator::kVio));
     robot_.step(physics_dt_s_, can_ ? step_drives() : command_);
     time_ns_ += physics_dt_ns_;
     pose_history_[poses_++ % kPoseHistory] = {time_ns_, robot_.pose()};
@@ -125,6 +138,7 @@ void SimPlatform::advance_to(std::int64_t time_ns) {
       SimulatedLidar& lidar = *lidars_[unit];
       const drivers::RigidTransform world_from_sensor = world_from_base() * lidar.base_from_sensor;
       for (; lidar.next_packet_ns <= time_ns_; lidar.next_packet_ns += lidar.sim.packet_period_ns()) {
+        if (faults_.lidar_silent(unit)) continue;
         if (due_count_ == due_.size()) emit_due_packets();
         DuePacket& due = due_[due_count_++];
         due.unit = unit;

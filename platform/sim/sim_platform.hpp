@@ -19,6 +19,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -30,6 +31,8 @@
 #include "platform/kinematics/drive_kinematics.hpp"
 #include "platform/robot/robot_config.hpp"
 #include "drivers/body_velocity_datagram.hpp"
+#include "platform/sim/fault_injector.hpp"
+#include "platform/sim/faulted_world.hpp"
 #include "platform/sim/fork_join.hpp"
 #include "platform/sim/lidar_sim.hpp"
 #include "platform/sim/odometry_sim.hpp"
@@ -44,7 +47,9 @@ namespace talus::platform::sim {
 
 class SimPlatform {
  public:
-  SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed);
+  // `faults`: injected as simulated time reaches them (platform/sim/fault_script.hpp).
+  SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed,
+              const std::vector<Fault>& faults = {});
   ~SimPlatform();
 
   // Physics, sensors and drive up to `time_ns` of simulated time. One thread only.
@@ -82,6 +87,7 @@ class SimPlatform {
   drivers::CanBusCounters can_counters() const noexcept { return can_ ? can_->drive_end->counters() : drivers::CanBusCounters{}; }
 
   const RobotSim& robot() const noexcept { return robot_; }
+  const FaultInjector& faults() const noexcept { return faults_; }
   // The true pose at simulated time `time_ns` within the last 2.5 s of progress() (the
   // physics step at or before it), for scoring what the robot perceived then; false when
   // older.
@@ -167,6 +173,7 @@ class SimPlatform {
     std::vector<double> wheel_radps;  // each drive's, this physics step
     CanBusSource source;
     CanBusSink sink;
+    std::optional<drivers::cia402::DriveFaultScript> faults;
   };
   // One physics step of the drives: their frames, their motors; the body twist the
   // wheels now make.
@@ -179,7 +186,8 @@ class SimPlatform {
   // Casts the due packets on the pool, then emits them in the order they fell due.
   void emit_due_packets();
 
-  const World& world_;
+  FaultedWorld world_;
+  FaultInjector faults_;
   RobotSim robot_;
   std::vector<std::unique_ptr<SimulatedLidar>> lidars_;
   OdometrySim odometry_sim_;

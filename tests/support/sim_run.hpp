@@ -18,16 +18,17 @@ namespace talus::testing {
 // `world` and `robot`: built-in names or paths. Returns the exit code.
 // `sim_config` replaces config/sim.yaml when given. `drive`: "scripted" (the world's
 // scripted drive, tracked: what the perception tests measure along) or "planned".
+// `faults`: a fault set or file (talus sim --faults).
 inline int record_sim(const std::string& dir, const std::string& world, const std::string& robot,
                       std::uint64_t seed = 0, std::optional<double> duration_s = std::nullopt,
                       bool verify_after = true, const std::string& sim_config = "",
-                      const std::string& drive = "scripted") {
+                      const std::string& drive = "scripted", const std::string& faults = "") {
   platform::cli::RecordRequest r;
   r.header.app = "sim";
   r.header.mode = "virtual";
   r.header.build = "test";
   r.header.seed = seed;
-  platform::sim::add_sim_documents(r.header, {world, robot, sim_config, "", "", drive});
+  platform::sim::add_sim_documents(r.header, {world, robot, sim_config, "", "", drive, faults});
   r.out_dir = dir;
   r.duration_s = duration_s;
   r.verify_after = verify_after;

@@ -41,6 +41,8 @@ talus_test(health_monitor_test SOURCES health_monitor_test.cpp LIBS talus_nav ta
 # Closed loop in planned mode: minutes under AddressSanitizer, and the planners' tasks run
 # under it anyway in every scripted mission of sim_scenario_test.
 talus_test(planned_drive_test SOURCES planned_drive_test.cpp LIBS talus_platform LABELS no-sanitizer)
+talus_test(fault_script_test SOURCES fault_script_test.cpp LIBS talus_platform)
+talus_test(fault_injection_test SOURCES fault_injection_test.cpp LIBS talus_platform LABELS no-sanitizer)
 talus_test(eval_missions_test SOURCES eval_missions_test.cpp LIBS talus_eval LABELS no-sanitizer)
 add_dependencies(eval_missions_test talus-eval)
 talus_test(sim_odometry_test SOURCES sim_odometry_test.cpp LIBS talus_platform)

@@ -26,6 +26,7 @@ struct Bench {
   std::array<std::function<bool(std::int64_t, OdometrySample&)>, kOdometrySources> fault{};
   std::function<double(std::int64_t)> speed_mps = [](std::int64_t) { return 1.0; };
   std::function<double(std::int64_t)> wheel_speed_mps = [](std::int64_t) { return 1.0; };
+  std::array<double, kOdometrySources> speed_scale{1, 1, 1};  // how far each source thinks the robot went
   std::int64_t now_ns = 0;
   double true_x_m = 0, wheel_x_m = 0;
   void run_until(std::int64_t end_ns) {
@@ -35,7 +36,7 @@ struct Bench {
       wheel_x_m += wheel_speed_mps(now_ns) * 0.02;  // what the wheels turned
       for (std::size_t i = 0; i < kOdometrySources; ++i) {
         if (now_ns % period_ns[i] != 0) continue;
-        const Pose2D p = relative(frames[i], {i == 0 ? wheel_x_m : true_x_m, 0, 0});
+        const Pose2D p = relative(frames[i], {speed_scale[i] * (i == 0 ? wheel_x_m : true_x_m), 0, 0});
         OdometrySample s;
         s.stamp_ns = now_ns;
         s.x_m = p.x_m;
@@ -93,13 +94,27 @@ TEST(OdometryMux, ARelocalisationJumpIsRefusedAndTheSourceRejoinsOnceItsWindowIs
   b.run_until(6600 * kMs);
   EXPECT_EQ(b.mux.followed(), Id::kLio);
   EXPECT_EQ(b.mux.switches(), 2u);
-  // The jump never reached the output, but the LIO's frame is the output's: followed
-  // again from 6.5 s, the output glides onto the jumped frame at 5 cm/s.
-  b.run_until(8000 * kMs);
-  EXPECT_NEAR(b.mux.pose().x_m, 8.0, 1e-9);
-  EXPECT_NEAR(b.mux.pose().y_m, 0.05 * 1.5, 1e-9);
+  // The jump never reached the output, and it moved the LIO's frame, not the robot: the
+  // output does not glide onto the jumped frame.
   b.run_until(30000 * kMs);
-  EXPECT_NEAR(b.mux.pose().y_m, 1.0, 1e-9);
+  EXPECT_NEAR(b.mux.pose().x_m, 30.0, 1e-9);
+  EXPECT_NEAR(b.mux.pose().y_m, 0.0, 1e-9);
+}
+
+TEST(OdometryMux, AfterAnOutageOfTheMapSourceThePoseGlidesBackOntoIt) {
+  Bench b;
+  b.speed_scale = {1.1, 1.0, 1.1};  // the wheels and the VIO both see 10 % too far
+  b.fault[1] = [](std::int64_t t, OdometrySample&) { return t <= 3000 * kMs || t > 4000 * kMs; };
+  b.run_until(6080 * kMs);
+  EXPECT_EQ(b.mux.followed(), Id::kVio);  // from 3.52 s, the LIO silent
+  b.run_until(6100 * kMs);
+  EXPECT_EQ(b.mux.followed(), Id::kLio);  // back from 4.1 s: 2 s later
+  // From the LIO's last pose at 3 s to 6.1 s the VIO carried the output 3.41 m: 0.31 m long.
+  EXPECT_NEAR(b.mux.pose().x_m, 6.41, 1e-9);
+  b.run_until(8000 * kMs);
+  EXPECT_NEAR(b.mux.pose().x_m, 8.0 + 0.31 - 0.05 * 1.9, 1e-9);  // gliding back at 5 cm/s
+  b.run_until(14000 * kMs);
+  EXPECT_NEAR(b.mux.pose().x_m, 14.0, 1e-9);
 }
 
 TEST(OdometryMux, ADriftingSourceIsOutvotedByTheTwoThatAgree) {

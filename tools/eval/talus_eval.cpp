@@ -165,7 +165,7 @@ int traversability_command(int argc, char** argv) {
   request.header.build = talus::platform::kBuildId;
   request.header.seed = cl.unsigned_value("--seed").value_or(0);
   talus::platform::sim::add_sim_documents(
-      request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", "", "scripted"});
+      request.header, {cl.value_or("--world", "mine"), cl.value_or("--platform", "husky"), "", "", "", "scripted", ""});
   const auto out = cl.value("--out");
   const std::string scratch = out ? "" : temporary_directory();
   request.out_dir = out ? *out : scratch;
@@ -287,6 +287,7 @@ int missions_command(int argc, char** argv) {
                   {"--worlds", "A,B", "worlds: built-in names or files (default every built-in world)"},
                   {"--seeds", "N", "missions per pairing, seeds 1 to N (default 1)"},
                   {"--drive", "planned|scripted", "who drives (default planned)"},
+                  {"--faults", "NAME|FILE", "inject these faults into every mission (talus sim --faults)"},
                   {"--verify", "", "replay every mission and compare it bit for bit"},
                   {"--out", "DIR", "keep every mission's run here, DIR/ROBOT/WORLD/seedN (default: a temporary directory)"}});
   if (!cl.parse(argc, argv)) return 0;
@@ -311,7 +312,8 @@ int missions_command(int argc, char** argv) {
         request.header.mode = "virtual";
         request.header.build = talus::platform::kBuildId;
         request.header.seed = seed;
-        talus::platform::sim::add_sim_documents(request.header, {world, platform, "", "", "", drive});
+        talus::platform::sim::add_sim_documents(request.header,
+                                                {world, platform, "", "", "", drive, cl.value_or("--faults", "")});
         const std::string name = std::filesystem::path(world).stem().string();
         request.out_dir = root + "/" + platform + "/" + name + "/seed" + std::to_string(seed);
         request.verify_after = cl.flag("--verify");

@@ -1,0 +1,62 @@
+#pragma once
+// Faults injected into a simulated run (DESIGN.md §5, `talus sim --faults FILE`): at given
+// times, in the devices and the world the simulator owns — never in Talus's own code — so
+// that what Talus does about each is its own reaction. A YAML file:
+//
+//   faults:
+//     - {at_s: 60, fault: lidar_silent, lidar: 1, for_s: 30}
+//
+// with, per fault:
+//   lidar_silent    lidar `lidar` (the robot YAML's order) sends nothing for for_s
+//   lidars_silent   no lidar sends anything for for_s
+//   dust            a dust burst of `density` within radius_m of where the robot is, for for_s
+//   mud             the ground within radius_m of where the robot is turns to mud (`slip`,
+//                   sinking at `sink_mps`), for good
+//   odometry_jump   estimator `source` (lio or vio) relocalises `m` to the robot's left
+//   odometry_drift  `source` drifts to the robot's left at `mps` for for_s, and stays off
+//   odometry_stop   `source` sends nothing for for_s
+//   heartbeat_lost  drive `node` sends no heartbeat for for_s
+//   drive_fault     drive `node` faults with error `code` (default 0x2310, over-current)
+//   bus_off         the drives' bus is bus-off for for_s, however often the master restarts it
+//   task_overrun    task `task` (the schedule's name) takes `us` longer in every instance
+//                   for for_s: a real overrun, which the task health judges
+// A drive fault without `node` is the robot's first drive's. A robot without CAN drives (the
+// legged one) has nothing for the three drive faults to act on: they are kept, and counted
+// as not applicable (FaultInjector::not_applicable()).
+// Parsed at start-up; the simulator applies it as time passes, allocation-free.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "platform/robot/robot_config.hpp"
+
+namespace talus::platform::sim {
+
+enum class FaultKind : std::uint8_t {
+  kLidarSilent, kLidarsSilent, kDust, kMud, kOdometryJump, kOdometryDrift, kOdometryStop, kHeartbeatLost,
+  kDriveFault, kBusOff, kTaskOverrun,
+};
+const char* to_string(FaultKind kind) noexcept;
+
+enum class FaultedEstimator : std::uint8_t { kLio, kVio };
+
+struct Fault {
+  double at_s = 0, for_s = 0;
+  FaultKind kind = FaultKind::kLidarsSilent;
+  std::size_t lidar = 0;
+  FaultedEstimator source = FaultedEstimator::kLio;
+  double m = 0, mps = 0;                          // odometry_jump, odometry_drift
+  double radius_m = 0, density = 0, slip = 0, sink_mps = 0;  // dust, mud
+  std::uint8_t node = 0;                          // heartbeat_lost, drive_fault; 0: none
+  std::uint16_t code = 0x2310;
+  std::string task;                               // task_overrun
+  std::uint32_t us = 0;
+  bool active_at(double t_s) const noexcept { return t_s >= at_s && t_s < at_s + for_s; }
+};
+
+// In time order. An empty text is no faults. Throws ConfigException naming file, line and
+// key, a lidar or drive the robot does not have and a task not in `tasks` included.
+std::vector<Fault> parse_fault_script(const std::string& text, const std::string& file, const RobotConfig& robot,
+                                      const std::vector<std::string>& tasks);
+
+}  // namespace talus::platform::sim

@@ -1,0 +1,165 @@
+// The fault-injection suite (talus sim --faults): one fault at a time on open flat ground
+// (tests/worlds/open_run.yaml, a goal 40 m ahead), the planned drive, and for each the exact
+// reaction — which odometry source was left and taken up again, which watch counted an
+// episode, which recoveries ran, or the safe stop and when — and that the run's recording
+// lost nothing and replays bit for bit. The simulator applies faults to its own devices
+// and world only (platform/sim/fault_script.hpp); everything after is Talus's reaction.
+// A dead end is a world, not a fault of the script: the boxed-in pen (planned_drive_test).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../support/sim_run.hpp"
+
+namespace {
+
+using talus::testing::fresh_dir;
+using talus::testing::read_text;
+using talus::testing::record_sim;
+using talus::testing::summary_number;
+using talus::testing::test_world;
+
+// The mission's summary.json with `fault` (one item of a fault file's list) injected.
+std::string run_with(const std::string& name, const std::string& fault, const std::string& robot = "husky") {
+  const std::string dir = fresh_dir("fault-" + name);
+  const std::string faults = dir + "-faults.yaml";
+  std::ofstream(faults) << "faults:\n  - " << fault << "\n";
+  EXPECT_EQ(record_sim(dir, test_world("open_run"), robot, 0, std::nullopt, true, "", "planned", faults), 0);
+  return read_text(dir + "/summary.json");
+}
+
+bool has(const std::string& summary, const std::string& text) { return summary.find(text) != std::string::npos; }
+
+// The number at `inner` of the object at `outer` ({"outer": {..., "inner": N, ...}}).
+double nested_number(const std::string& summary, const std::string& outer, const std::string& inner) {
+  const std::size_t at = summary.find("\"" + outer + "\": {");
+  return at == std::string::npos ? -1.0 : summary_number(summary.substr(at, summary.find('}', at) - at), inner);
+}
+
+// What every run must show: nothing lost from the recording, the replay identical, no
+// critical failure.
+void expect_whole_and_safe(const std::string& summary) {
+  EXPECT_EQ(summary_number(summary, "log_records_dropped"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "device_queue_drops"), 0.0) << summary;
+  EXPECT_TRUE(has(summary, "\"replay_verified\": true")) << summary;
+  EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+}
+
+void expect_goal(const std::string& summary) {
+  expect_whole_and_safe(summary);
+  EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
+  EXPECT_TRUE(has(summary, "\"safe_stop\": false")) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries"), 0.0) << summary;
+}
+
+TEST(FaultInjection, TheLioJumpsTheMultiplexerRefusesItAndComesBackWithoutTheJump) {
+  const std::string s = run_with("lio-jump", "{at_s: 10, fault: odometry_jump, source: lio, m: 1.0}");
+  expect_goal(s);
+  // To the VIO at the jump (speed), back once the jump has left the LIO's window.
+  EXPECT_EQ(summary_number(s, "odometry_switches"), 2.0) << s;
+  EXPECT_TRUE(has(s, "\"lio\": [\"speed\", \"inconsistent\"], \"vio\": []")) << s;
+}
+
+TEST(FaultInjection, TheLioDriftsTheOtherTwoOutvoteIt) {
+  const std::string s = run_with("lio-drift", "{at_s: 10, fault: odometry_drift, source: lio, mps: 0.3, for_s: 5}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "odometry_switches"), 2.0) << s;
+  EXPECT_TRUE(has(s, "\"lio\": [\"inconsistent\"], \"vio\": []")) << s;
+}
+
+TEST(FaultInjection, TheLioStopsTheVioCarriesOn) {
+  const std::string s = run_with("lio-stop", "{at_s: 10, fault: odometry_stop, source: lio, for_s: 5}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "odometry_switches"), 2.0) << s;
+  EXPECT_TRUE(has(s, "\"lio\": [\"timed_out\"], \"vio\": []")) << s;
+}
+
+TEST(FaultInjection, ADustBurstDegradesBothEstimatorsAndTheWheelsCarryOn) {
+  const std::string s = run_with("dust", "{at_s: 10, fault: dust, radius_m: 10, density: 0.3, for_s: 5}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "odometry_switches"), 4.0) << s;  // LIO, VIO, wheels; VIO, LIO
+  EXPECT_TRUE(has(s, "\"vio\": [\"timed_out\", \"degraded\", \"covariance\"]")) << s;
+  EXPECT_GT(nested_number(s, "odometry_followed_s", "wheel_inertial"), 5.0) << s;
+  EXPECT_GT(summary_number(s, "lidar_dust_returns"), 0.0) << s;
+}
+
+TEST(FaultInjection, OneOfTwoLidarsSilentTheOtherSeesOn) {
+  const std::string s = run_with("one-lidar", "{at_s: 10, fault: lidar_silent, lidar: 1, for_s: 10}", "telemax");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "blind_episodes"), 0.0) << s;
+  // Two lidars over the 39.1 s run make 782 scans; the front one missed 10 s of them.
+  EXPECT_EQ(summary_number(s, "lidar_scans"), 681.0) << s;
+}
+
+TEST(FaultInjection, AllLidarsSilentBrieflyTheRobotWaitsAndGoesOn) {
+  const std::string s = run_with("lidars-brief", "{at_s: 10, fault: lidars_silent, for_s: 3}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "blind_episodes"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 45.65) << s;  // 42.77 s without the fault
+}
+
+TEST(FaultInjection, AllLidarsSilentForGoodTheRobotStopsSafelyBlindTenSecondsOn) {
+  const std::string s = run_with("lidars-gone", "{at_s: 10, fault: lidars_silent, for_s: 30}");
+  expect_whole_and_safe(s);
+  EXPECT_EQ(summary_number(s, "blind_episodes"), 1.0) << s;
+  EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"blind\"")) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 20.06) << s;  // the last costmap's scan, 10.06 s, + blind_s
+  EXPECT_EQ(summary_number(s, "recoveries"), 0.0) << s;           // no behaviour for a sensor gone
+}
+
+TEST(FaultInjection, ADrivesHeartbeatLostTheMasterStopsAndReenables) {
+  const std::string s = run_with("heartbeat", "{at_s: 10, fault: heartbeat_lost, node: 1, for_s: 1}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "can_heartbeats_lost"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "can_safety_stops"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "drives_down_episodes"), 1.0) << s;
+}
+
+TEST(FaultInjection, ADriveGoneForGoodTheRobotStopsSafelyTenSecondsOn) {
+  const std::string s = run_with("heartbeat-gone", "{at_s: 10, fault: heartbeat_lost, node: 1, for_s: 30}");
+  expect_whole_and_safe(s);
+  EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"drives down\"")) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 20.16) << s;
+  // Told to move and not moving, with the drives down: not a trouble for a recovery.
+  EXPECT_EQ(summary_number(s, "recoveries"), 0.0) << s;
+}
+
+TEST(FaultInjection, ADriveFaultsTheMasterResetsIt) {
+  const std::string s = run_with("drive-fault", "{at_s: 10, fault: drive_fault, node: 2}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "can_drive_faults"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "can_safety_stops"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "drives_down_episodes"), 1.0) << s;
+}
+
+TEST(FaultInjection, TheBusGoesOffTheMasterRestartsIt) {
+  const std::string s = run_with("bus-off", "{at_s: 10, fault: bus_off, for_s: 0.5}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "can_heartbeats_lost"), 2.0) << s;  // both drives, silent for the half second
+  EXPECT_EQ(summary_number(s, "can_safety_stops"), 2.0) << s;
+  EXPECT_EQ(summary_number(s, "drives_down_episodes"), 1.0) << s;
+}
+
+TEST(FaultInjection, ATaskOverrunsItsBudgetItIsCountedAndTheScheduleHolds) {
+  // Under virtual time an overrun delays no other task (logical execution time), so the
+  // task health, which judges completions and deadline misses, has nothing to escalate.
+  const std::string s = run_with("overrun", "{at_s: 10, fault: task_overrun, task: local_planner, us: 30000, for_s: 20}");
+  expect_goal(s);
+  EXPECT_GE(summary_number(s, "overruns"), 200.0) << s;  // every one of its 200 instances in the 20 s
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 42.77) << s;  // as without the fault
+}
+
+TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {
+  const std::string s = run_with("mud", "{at_s: 10, fault: mud, radius_m: 3, slip: 0.8, sink_mps: 0.03}");
+  expect_whole_and_safe(s);
+  EXPECT_TRUE(has(s, "\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]")) << s;
+  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0}")) << s;
+  EXPECT_TRUE(has(s, "\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 1}"))
+      << s;
+  EXPECT_EQ(summary_number(s, "recoveries_failed"), 4.0) << s;
+  EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"every recovery tried\"")) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.5) << s;
+}
+
+}  // namespace

@@ -1,0 +1,117 @@
+// The fault script: what the built-in set holds, what a wrong fault file is told, and how
+// the injector turns faults into the simulator's devices' and world's state over time.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "../support/analytic_world.hpp"
+#include "platform/config/config_reader.hpp"
+#include "platform/robot/robot_config.hpp"
+#include "platform/sim/fault_injector.hpp"
+#include "platform/sim/fault_script.hpp"
+
+namespace talus::platform::sim {
+namespace {
+
+RobotConfig robot(const char* name) {
+  return parse_robot_config(read_robot_files(std::string(TALUS_SOURCE_DIR) + "/config/robots/" + name + ".yaml"));
+}
+const std::vector<std::string> kTasks = {"short_range", "local_planner"};
+
+TEST(FaultScript, TheBuiltInSetHasOneOfEachInTimeOrder) {
+  const std::string file = std::string(TALUS_SOURCE_DIR) + "/config/faults/default.yaml";
+  const std::vector<Fault> faults = parse_fault_script(read_config_text(file), file, robot("husky"), kTasks);
+  ASSERT_EQ(faults.size(), 10u);
+  EXPECT_EQ(faults.front().kind, FaultKind::kOdometryJump);
+  EXPECT_DOUBLE_EQ(faults.front().at_s, 30.0);
+  EXPECT_EQ(faults[5].kind, FaultKind::kHeartbeatLost);
+  EXPECT_EQ(faults[5].node, 1);  // no node given: the Husky's first drive
+  EXPECT_EQ(faults.back().kind, FaultKind::kMud);
+  for (std::size_t i = 1; i < faults.size(); ++i) EXPECT_LE(faults[i - 1].at_s, faults[i].at_s);
+  // The legged Spot has no CAN drive for the drive faults: they are kept and act on none.
+  const std::vector<Fault> spot = parse_fault_script(read_config_text(file), file, robot("spot"), kTasks);
+  EXPECT_EQ(spot[5].node, 0);
+  EXPECT_EQ(FaultInjector(spot, 1, false).not_applicable(), 3u);
+  EXPECT_EQ(FaultInjector(faults, 1, true).not_applicable(), 0u);
+}
+
+TEST(FaultScript, AWrongFaultNamesFileLineAndKey) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_fault_script(text, "faults.yaml", robot("husky"), kTasks);
+    } catch (const ConfigException& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("faults:\n  - {at_s: 1, fault: meteor}\n").rfind("faults.yaml:2: faults[0].fault: 'meteor'", 0), 0u);
+  EXPECT_NE(error("faults:\n  - {at_s: 1, fault: lidar_silent, lidar: 1, for_s: 1}\n").find("the robot has 1 lidar(s)"),
+            std::string::npos);
+  EXPECT_NE(error("faults:\n  - {at_s: 1, fault: heartbeat_lost, node: 9, for_s: 1}\n").find("no CAN drive with node 9"),
+            std::string::npos);
+  EXPECT_NE(error("faults:\n  - {at_s: 1, fault: task_overrun, task: dream, us: 5, for_s: 1}\n").find("'dream' is not a task"),
+            std::string::npos);
+  EXPECT_NE(error("faults:\n  - {at_s: 1, fault: odometry_stop, source: gps, for_s: 1}\n").find("'gps': lio or vio"),
+            std::string::npos);
+  EXPECT_NE(error("faults:\n  - {at_s: 1, fault: bus_off}\n").find("faults[0].for_s: missing"), std::string::npos);
+  EXPECT_TRUE(parse_fault_script("", "none", robot("husky"), kTasks).empty());
+}
+
+TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
+  const std::vector<Fault> faults = parse_fault_script(
+      "faults:\n"
+      "  - {at_s: 1, fault: odometry_drift, source: vio, mps: 0.5, for_s: 2}\n"
+      "  - {at_s: 4, fault: odometry_jump, source: lio, m: 2}\n"
+      "  - {at_s: 5, fault: lidar_silent, lidar: 0, for_s: 1}\n"
+      "  - {at_s: 5.5, fault: bus_off, for_s: 0.2}\n",
+      "faults.yaml", robot("husky"), kTasks);
+  testing::AnalyticWorld flat([](double, double) { return 0.0f; });
+  FaultedWorld world(flat, FaultInjector::areas(faults));
+  FaultInjector injector(faults, 1, true);
+  const TruePose facing_y{0, 0, 0, 0, 0, std::numbers::pi / 2};  // its left is -x
+  for (std::int64_t t = 5'000'000; t <= 7'000'000'000; t += 5'000'000) {
+    injector.step(t, 0.005, facing_y, world);
+    if (t == 5'250'000'000) {
+      EXPECT_TRUE(injector.lidar_silent(0));
+      EXPECT_FALSE(injector.bus_off());
+    }
+    if (t == 5'600'000'000) {
+      EXPECT_TRUE(injector.bus_off());
+    }
+  }
+  EXPECT_NEAR(injector.estimator(FaultedEstimator::kVio).x_m, -1.0, 1e-6);  // 0.5 m/s for 2 s, to its left
+  EXPECT_NEAR(injector.estimator(FaultedEstimator::kVio).y_m, 0.0, 1e-6);
+  EXPECT_NEAR(injector.estimator(FaultedEstimator::kLio).x_m, -2.0, 1e-9);
+  EXPECT_FALSE(injector.lidar_silent(0));
+  EXPECT_FALSE(injector.bus_off());
+}
+
+TEST(FaultInjector, DustAndMudTakeTheWorldsGroundRoundTheRobotWhereTheyBegin) {
+  const std::vector<Fault> faults = parse_fault_script(
+      "faults:\n"
+      "  - {at_s: 1, fault: dust, radius_m: 5, density: 0.3, for_s: 1}\n"
+      "  - {at_s: 3, fault: mud, radius_m: 2, slip: 0.6, sink_mps: 0.02}\n",
+      "faults.yaml", robot("husky"), kTasks);
+  testing::AnalyticWorld flat([](double, double) { return 0.0f; });
+  FaultedWorld world(flat, FaultInjector::areas(faults));
+  FaultInjector injector(faults, 1, true);
+  const auto at = [&](double t_s, double x_m) {
+    const auto t = static_cast<std::int64_t>(t_s * 1e9);
+    EXPECT_EQ(injector.changes_world(t), t_s == 1.0 || t_s == 2.0 || t_s == 3.0) << t_s;
+    injector.step(t, 0.5, {x_m, 0, 0, 0, 0, 0}, world);
+  };
+  at(0.5, 0);
+  EXPECT_EQ(world.surface(0, 0).dust_density, 0.0);
+  at(1.0, 10);  // the burst, round (10, 0)
+  EXPECT_EQ(world.surface(14, 0).dust_density, 0.3);
+  EXPECT_EQ(world.surface(0, 0).dust_density, 0.0);
+  at(2.0, 10);  // over
+  EXPECT_EQ(world.surface(14, 0).dust_density, 0.0);
+  at(3.0, 20);  // mud round (20, 0), for good
+  at(100.0, 30);
+  EXPECT_EQ(world.surface(21, 0).slip, 0.6);
+  EXPECT_EQ(world.surface(23, 0).slip, 0.0);
+}
+
+}  // namespace
+}  // namespace talus::platform::sim
