@@ -138,6 +138,57 @@ TEST(HealthMonitor, TaskHealthAtSafeStopStopsTheRobot) {
   EXPECT_EQ(d.recoveries, 0u);
 }
 
+TEST(HealthMonitor, BlindTooLongStopsTheRobotSafelyAndShorterIsAnEpisode) {
+  HealthMonitor monitor{config()};
+  const auto watch = [&](double t_s, double costmap_s) {
+    InputHealth in;
+    in.time_ns = static_cast<std::int64_t>(std::llround(t_s * 1e9));
+    in.costmap_stamp_ns = static_cast<std::int64_t>(std::llround(costmap_s * 1e9));
+    return monitor.watch(in);
+  };
+  EXPECT_EQ(watch(1.0, 0.9).blind, 0u);  // 0.1 s old: as the scans come
+  EXPECT_EQ(watch(1.2, 0.9).blind, 1u);  // 0.3 s: an episode
+  EXPECT_EQ(watch(2.0, 1.9).mode, NavMode::kNominal);
+  // From the costmap at 3 s on, none: blind_s (10 s) after it, the safe stop.
+  EXPECT_EQ(watch(12.9, 3.0).mode, NavMode::kNominal);
+  const HealthDecision& d = watch(13.0, 3.0);
+  EXPECT_EQ(d.mode, NavMode::kSafeStop);
+  EXPECT_EQ(d.stop, StopReason::kBlind);
+  EXPECT_EQ(d.since_ns, 13'000'000'000);
+  EXPECT_EQ(d.blind, 2u);
+  EXPECT_EQ(watch(14.0, 13.9).mode, NavMode::kSafeStop);  // for good
+}
+
+TEST(HealthMonitor, DrivesDownTooLongStopsTheRobotSafelyAndNoTroubleIsJudgedMeanwhile) {
+  MadeUpRun run;
+  const auto watch = [&](bool enabled) {
+    InputHealth in;
+    in.time_ns = run.t_ns;
+    in.drives_enabled = enabled;
+    return run.monitor.watch(in);
+  };
+  watch(false);  // not yet brought up: not down
+  EXPECT_EQ(run.monitor.decision().drives_down, 0u);
+  for (int i = 1; i <= 20; ++i) {
+    run.step(0.05 * i);
+    watch(true);
+  }
+  // Down at 2.1 s, told to move and not moving: no trouble for a recovery, and at 12.1 s
+  // (drives_down_s later) the safe stop.
+  for (int i = 0; i < 100; ++i) {
+    run.step(1.0);
+    EXPECT_EQ(watch(false).mode, NavMode::kNominal) << i;
+  }
+  run.step(1.0);
+  const HealthDecision& d = watch(false);
+  EXPECT_EQ(d.mode, NavMode::kSafeStop);
+  EXPECT_EQ(d.stop, StopReason::kDrivesDown);
+  EXPECT_EQ(d.since_ns, 12'100'000'000);
+  EXPECT_EQ(d.drives_down, 1u);
+  EXPECT_EQ(d.recoveries, 0u);
+  EXPECT_EQ(d.troubles[static_cast<std::size_t>(Trouble::kNoProgress) - 1], 0u);
+}
+
 TEST(HealthMonitor, GettingAwayFromTheTroubleResetsTheLadder) {
   MadeUpRun run;
   int backtracks = 0;
