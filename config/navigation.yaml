@@ -74,6 +74,8 @@ mid_range_planner:           # the cost to go on the mid-range grid (nav/cost_to
   free_radius_m: 1.0         # never lethal this close to the robot
   trusted_m: 10.0            # farther, what the mid range calls lethal costs the most (its grazing
                              # views of holes, crests and slopes mislead it) unless the long range sees a wall
+  slip_factor: 6.0           # where the wheels slipped (mud: no layer sees it), per metre
+  slip_mark_m: 2.5           # ... marked this far round the robot
 
 tracking:                    # following the chosen primitive (nav/primitive_tracker.hpp)
   k_along: 1.0
@@ -105,7 +107,10 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   no_route_s: 3.0            # ... no way from the robot's place this long ...
   progress_window_s: 3.0     # ... or over this window, told to move at least
   min_commanded_m: 0.5       #   this far, the robot moved less than
-  progress_fraction: 0.25    #   this share of it (the simulator calls 10 % over 5 s stuck)
+  progress_fraction: 0.25    #   this share of it (the simulator calls 10 % over 5 s stuck) ...
+  headway_window_s: 30.0     # ... or over this window it drove at least
+  headway_min_m: 10.0        #   this far and ended up less than
+  headway_fraction: 0.2      #   this share of it from where it began: circling
   reset_after_m: 5.0         # this far from the last trouble's place, in nominal driving, resets the ladders
   trail_spacing_m: 0.25      # the trail the robot came by: a pose this far apart ...
   trail_poses: 400           # ... this many (100 m)

@@ -27,6 +27,7 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
       resolution_m_(resolution_m),
       step_(cells_per_side * cells_per_side * kAxes),
       step_seen_near_({cells_per_side, cells_per_side}, resolution_m, 0),
+      slipped_({cells_per_side, cells_per_side}, resolution_m, 0),
       distance_(cells_per_side * cells_per_side, kInfinite),
       next_(cells_per_side * cells_per_side),
       previous_(cells_per_side * cells_per_side) {
@@ -169,6 +170,17 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
     }
   }
   if (near != nullptr) overlay(*near, costs, walls, unknown);
+  slipped_.move_to(origin_);
+  const std::uint16_t slippery = units(config_.slip_factor);
+  for (std::size_t cell = 0; cell < side_ * side_; ++cell) {
+    const CostGrid::Index at{origin_[0] + static_cast<std::int64_t>(cell % side_),
+                             origin_[1] + static_cast<std::int64_t>(cell / side_)};
+    if (slipped_.at(at) == 0) continue;
+    for (std::size_t axis = 0; axis < kAxes; ++axis) {
+      std::uint16_t& step = step_[cell * kAxes + axis];
+      if (step != 0) step = std::max(step, slippery);
+    }
+  }
   const std::uint32_t robot = cell_at(robot_x_m, robot_y_m);
   if (robot != kNone) {
     const auto reach = static_cast<std::int64_t>(std::ceil(config_.free_radius_m / resolution_m_));
@@ -312,6 +324,24 @@ std::size_t CostToGo::path(double x_m, double y_m, std::span<Pose2D> out) const 
     cell = best;
   }
   return count;
+}
+
+void CostToGo::mark_slip(double x_m, double y_m) noexcept {
+  const double radius_m = config_.slip_mark_m;
+  const auto reach = static_cast<std::int64_t>(std::ceil(radius_m / resolution_m_));
+  const std::int64_t cu = slipped_.lattice(x_m), cv = slipped_.lattice(y_m);
+  for (std::int64_t dv = -reach; dv <= reach; ++dv) {
+    for (std::int64_t du = -reach; du <= reach; ++du) {
+      const CostGrid::Index at{cu + du, cv + dv};
+      const double dx = (static_cast<double>(at[0]) + 0.5) * resolution_m_ - x_m;
+      const double dy = (static_cast<double>(at[1]) + 0.5) * resolution_m_ - y_m;
+      if (slipped_.contains(at) && dx * dx + dy * dy <= radius_m * radius_m) slipped_.at(at) = 1;
+    }
+  }
+}
+
+bool CostToGo::slipped_at(double x_m, double y_m) const noexcept {
+  return slipped_.get({slipped_.lattice(x_m), slipped_.lattice(y_m)}) != 0;
 }
 
 }  // namespace talus::nav

@@ -33,6 +33,10 @@
 //     and the Husky circled at the end of leg 1); any other lethal cell costs the most.
 // An unknown cell costs unknown_factor, so the search explores the unseen rather than give
 // up but prefers ground it has seen; a traversable one 1 + cost_weight × cost/252.
+// Where the wheels slipped — a non-geometric hazard no layer sees: mud, sand, ice; the
+// odometry multiplexer says so (nav/odometry_mux.hpp) — the cells marked (mark_slip) cost
+// at least slip_factor, so the way leads round them where there is one, and through them,
+// as through any ground, where there is none.
 // Beyond the window nothing is known, so a way may leave it and come back: every edge cell
 // starts with the straight-line distance on to the goal at the unknown rate — the only
 // way to a goal beyond the window, and the way round a tunnel that turns outside it. The
@@ -68,6 +72,9 @@ struct CostToGoConfig {
   double free_radius_m = 1.0;
   double trusted_m = 10.0;  // farther from the robot, only the long range's walls block
   double reach_m = 10.0;        // settled around the robot at least this far
+  double slip_factor = 6.0;     // a cell where the wheels slipped, per metre
+  double slip_mark_m = 2.5;     // marked round the robot when its wheels slip: the verdict
+                                // comes a consistency window late, and mud is wider than a footprint
 };
 
 class CostToGo final : public ProgressField {
@@ -96,6 +103,11 @@ class CostToGo final : public ProgressField {
   // The plan: from (x_m, y_m) down the gradient, a point a cell, until the goal or the
   // window's edge, at most out.size() points. Returns how many.
   std::size_t path(double x_m, double y_m, std::span<Pose2D> out) const noexcept;
+
+  // The wheels slip at (x_m, y_m): the window's cells within slip_mark_m are marked, from
+  // the next plan on, for as long as they stay in the window.
+  void mark_slip(double x_m, double y_m) noexcept;
+  bool slipped_at(double x_m, double y_m) const noexcept;
 
   bool goal_in_window() const noexcept { return goal_in_window_; }
   std::uint64_t cells_settled() const noexcept { return settled_; }  // in the last plan
@@ -136,6 +148,7 @@ class CostToGo final : public ProgressField {
   // Per cell of the odometry frame, in the window: 1 where the mid range last judged it a
   // step from within trusted_m (see the header).
   RollingGrid<std::uint8_t, 2> step_seen_near_;
+  RollingGrid<std::uint8_t, 2> slipped_;  // 1 where the wheels slipped
   std::vector<std::uint32_t> distance_;  // per cell, in cost units
   std::vector<std::uint32_t> next_, previous_;  // the bucket lists
   std::vector<std::uint32_t> buckets_;

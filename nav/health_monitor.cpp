@@ -44,7 +44,9 @@ HealthMonitor::HealthMonitor(const HealthMonitorConfig& config)
 const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
   if (last_time_ns_ > 0) {
     commanded_m_ += std::hypot(in.commanded.speed_mps, in.commanded.lateral_mps) * seconds(in.time_ns - last_time_ns_);
-    travelled_m_ += std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+    const double step_m = std::hypot(in.pose.x_m - last_pose_.x_m, in.pose.y_m - last_pose_.y_m);
+    travelled_m_ += step_m;
+    driven_m_ += step_m;
   }
   last_time_ns_ = in.time_ns;
   last_pose_ = in.pose;
@@ -127,19 +129,19 @@ Trouble HealthMonitor::trouble(const HealthInput& in) noexcept {
   }
   if (held_for(no_route_since_ns_, in.plan == LocalPlanStatus::kNoRoute, config_.no_route_s)) return Trouble::kNoRoute;
 
-  // The progress window: a sample every 1/(kSamples - 1) of it, the oldest at least a
-  // window old once the ring has filled.
-  const auto spacing_ns = static_cast<std::int64_t>(config_.progress_window_s * kNsPerS / (kSamples - 1));
-  if (samples_held_ == 0 || in.time_ns - samples_[newest_sample_].time_ns >= spacing_ns) {
-    newest_sample_ = (newest_sample_ + 1) % kSamples;
-    samples_[newest_sample_] = {in.time_ns, commanded_m_, in.pose};
-    if (samples_held_ < kSamples) ++samples_held_;
+  const auto away_from = [&](const Pose2D& p) { return std::hypot(in.pose.x_m - p.x_m, in.pose.y_m - p.y_m); };
+  if (const auto* oldest = progress_.add(in.time_ns, commanded_m_, in.pose, config_.progress_window_s)) {
+    const double commanded = commanded_m_ - oldest->distance_m;
+    if (commanded >= config_.min_commanded_m && away_from(oldest->pose) < config_.progress_fraction * commanded) {
+      return Trouble::kNoProgress;
+    }
   }
-  const Sample& oldest = samples_[(newest_sample_ + kSamples - samples_held_ + 1) % kSamples];
-  if (seconds(in.time_ns - oldest.time_ns) < config_.progress_window_s) return Trouble::kNone;
-  const double commanded = commanded_m_ - oldest.commanded_m;
-  const double moved = std::hypot(in.pose.x_m - oldest.pose.x_m, in.pose.y_m - oldest.pose.y_m);
-  if (commanded >= config_.min_commanded_m && moved < config_.progress_fraction * commanded) return Trouble::kNoProgress;
+  if (const auto* oldest = headway_.add(in.time_ns, driven_m_, in.pose, config_.headway_window_s)) {
+    const double driven = driven_m_ - oldest->distance_m;
+    if (driven >= config_.headway_min_m && away_from(oldest->pose) < config_.headway_fraction * driven) {
+      return Trouble::kNoProgress;
+    }
+  }
   return Trouble::kNone;
 }
 
@@ -253,7 +255,8 @@ void HealthMonitor::end(bool worked, const HealthInput& in) noexcept {
 }
 
 void HealthMonitor::restart_watch() noexcept {
-  samples_held_ = 0;
+  progress_.clear();
+  headway_.clear();
   unsafe_since_ns_ = no_route_since_ns_ = -1;
 }
 

@@ -7,7 +7,9 @@
 //   nothing safe — the local planner has found no safe first motion for nothing_safe_s;
 //   no progress  — over the last progress_window_s the robot was told to move at least
 //                  min_commanded_m and moved less than progress_fraction of it (a wheel
-//                  spinning in mud, a track against a rock);
+//                  spinning in mud, a track against a rock); or, over the last
+//                  headway_window_s, it drove at least headway_min_m and ended up less than
+//                  headway_fraction of that from where it began (circling);
 //   no route     — the cost to go has had no way from the robot's place for no_route_s.
 // Each has its ladder (recovery_ladder.hpp). The behaviours, each with its own success
 // and failure and a time limit, driven by the local planner's primitives swept over the
@@ -54,6 +56,9 @@ struct HealthMonitorConfig {
   double progress_window_s = 3.0;
   double progress_fraction = 0.25;
   double min_commanded_m = 0.5;
+  double headway_window_s = 30.0;
+  double headway_min_m = 10.0;
+  double headway_fraction = 0.2;
   double reset_after_m = 5.0;
   double trail_spacing_m = 0.25;
   std::size_t trail_poses = 400;
@@ -127,13 +132,34 @@ class HealthMonitor {
   const PoseTrail& trail() const noexcept { return trail_; }
 
  private:
-  // Commanded travel and the pose at a moment, for the progress window.
-  struct Sample {
-    std::int64_t time_ns = 0;
-    double commanded_m = 0;  // all told, up to then
-    Pose2D pose;
+  // A distance all told (commanded, or driven) and the pose, sampled over a window: 32
+  // samples a 31st of it apart, the oldest at least a window old once it has filled.
+  class SampleWindow {
+   public:
+    struct Sample {
+      std::int64_t time_ns = 0;
+      double distance_m = 0;
+      Pose2D pose;
+    };
+    // Adds a sample if the last is a spacing old; the oldest, or nullptr while the samples
+    // span less than the window.
+    const Sample* add(std::int64_t time_ns, double distance_m, const Pose2D& pose, double window_s) noexcept {
+      const auto spacing_ns = static_cast<std::int64_t>(window_s * 1e9 / (kSamples - 1));
+      if (held_ == 0 || time_ns - samples_[newest_].time_ns >= spacing_ns) {
+        newest_ = (newest_ + 1) % kSamples;
+        samples_[newest_] = {time_ns, distance_m, pose};
+        if (held_ < kSamples) ++held_;
+      }
+      const Sample& oldest = samples_[(newest_ + kSamples - held_ + 1) % kSamples];
+      return static_cast<double>(time_ns - oldest.time_ns) * 1e-9 < window_s ? nullptr : &oldest;
+    }
+    void clear() noexcept { held_ = 0; }
+
+   private:
+    static constexpr std::size_t kSamples = 32;
+    std::array<Sample, kSamples> samples_{};
+    std::size_t held_ = 0, newest_ = 0;
   };
-  static constexpr std::size_t kSamples = 32;
 
   Trouble trouble(const HealthInput& in) noexcept;
   void start(Trouble trouble, const HealthInput& in) noexcept;
@@ -147,9 +173,8 @@ class HealthMonitor {
   RecoveryLadder ladder_;
   PoseTrail trail_;
   HealthDecision decision_;
-  std::array<Sample, kSamples> samples_{};
-  std::size_t samples_held_ = 0, newest_sample_ = 0;
-  double commanded_m_ = 0;  // all told
+  SampleWindow progress_, headway_;
+  double commanded_m_ = 0, driven_m_ = 0;  // all told
   std::int64_t last_time_ns_ = 0;
   std::int64_t unsafe_since_ns_ = -1, no_route_since_ns_ = -1;
   // The running behaviour's bookkeeping.

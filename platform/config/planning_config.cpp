@@ -80,11 +80,14 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   c.waypoint_tolerance_m = r.required_in_range<double>(l, "waypoint_tolerance_m", s, 0.05, 10.0);
 
   const YAML::Node m = r.map(r.root(), "mid_range_planner", "");
-  r.allow_only(m, "mid_range_planner", {"cost_weight", "unknown_factor", "free_radius_m", "trusted_m"});
+  r.allow_only(m, "mid_range_planner",
+               {"cost_weight", "unknown_factor", "free_radius_m", "trusted_m", "slip_factor", "slip_mark_m"});
   c.mid_range.cost_weight = r.required_in_range<double>(m, "cost_weight", "mid_range_planner", 0.0, 100.0);
   c.mid_range.unknown_factor = r.required_in_range<double>(m, "unknown_factor", "mid_range_planner", 1.0, 100.0);
   c.mid_range.free_radius_m = r.required_in_range<double>(m, "free_radius_m", "mid_range_planner", 0.0, 10.0);
   c.mid_range.trusted_m = r.required_in_range<double>(m, "trusted_m", "mid_range_planner", 0.0, 1000.0);
+  c.mid_range.slip_factor = r.required_in_range<double>(m, "slip_factor", "mid_range_planner", 1.0, 100.0);
+  c.mid_range.slip_mark_m = r.required_in_range<double>(m, "slip_mark_m", "mid_range_planner", 0.0, 100.0);
   c.mid_range.reach_m = p.max_length_m + 1.0;
 
   const YAML::Node t = r.map(r.root(), "tracking", "");

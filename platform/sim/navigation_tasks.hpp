@@ -73,7 +73,7 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
   // The base's pose (the sensor clock is the odometry's).
   bool sensor_pose_at(std::int64_t sensor_time_ns, drivers::Pose3& pose) override;
   rt::RecordedChannel<PoseEstimate>& output() noexcept { return output_; }
-  const rt::RecordedChannel<OdometryHealth>& health() const noexcept { return health_; }
+  rt::RecordedChannel<OdometryHealth>& health() noexcept { return health_; }
   std::uint64_t malformed() const noexcept { return malformed_; }
   // Over the run: how long each source was followed and flagged, and every flag it showed.
   struct SourceRecord {

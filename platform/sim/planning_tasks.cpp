@@ -11,7 +11,15 @@ MidRangePlannerTask::MidRangePlannerTask(const nav::CostToGoConfig& config, cons
       route_(route),
       cost_to_go_(config, mid_range.layer().grid().sides()[0], mid_range.layer().grid().resolution_m()) {}
 
-void MidRangePlannerTask::step(const rt::TaskContext&) {
+void MidRangePlannerTask::step(const rt::TaskContext& context) {
+  OdometryHealth health{};
+  PoseEstimate pose{};
+  constexpr auto kWheels = static_cast<std::size_t>(nav::OdometrySourceId::kWheelInertial);
+  if (odometry_health_ != nullptr && odometry_health_->read(context, health) &&
+      (health.flags[kWheels] & nav::odometry_flag::kWheelSlip) != 0 && pose_->read(context, pose) && pose.source != 0) {
+    cost_to_go_.mark_slip(pose.x_m, pose.y_m);
+    ++slip_marks_;
+  }
   const nav::MidRangeLayer& layer = mid_range_.layer();
   if (layer.updates() == 0 || route_.done()) return;
   const nav::Pose2D& goal = route_.current();

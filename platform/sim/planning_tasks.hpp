@@ -42,6 +42,13 @@ class MidRangePlannerTask final : public rt::Task {
                       const LongRangeTask& long_range, const nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
+  // Where the odometry says the wheels slip, the cells round the robot are marked in the
+  // cost to go (a non-geometric hazard: nav/cost_to_go.hpp).
+  void watch_slip(const rt::RecordedChannel<OdometryHealth>& health, const rt::RecordedChannel<PoseEstimate>& pose) noexcept {
+    odometry_health_ = &health;
+    pose_ = &pose;
+  }
+  std::uint64_t slip_marks() const noexcept { return slip_marks_; }
 
  private:
   const ShortRangeTask& short_range_;
@@ -49,6 +56,9 @@ class MidRangePlannerTask final : public rt::Task {
   const LongRangeTask& long_range_;
   const nav::WaypointRoute& route_;
   nav::CostToGo cost_to_go_;
+  const rt::RecordedChannel<OdometryHealth>* odometry_health_ = nullptr;
+  const rt::RecordedChannel<PoseEstimate>* pose_ = nullptr;
+  std::uint64_t slip_marks_ = 0;
 };
 
 class LocalPlannerTask final : public rt::Task {

@@ -156,6 +156,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                   live ? platform_->can_received() : nullptr,
                                                   live ? platform_->can_transmit() : nullptr);
   if (robot_.can) odometry_->use_drive_feedback(can_control_->output());
+  mid_range_planner_->watch_slip(odometry_->health(), odometry_->output());
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
@@ -164,7 +165,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
-  odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive"}));
+  odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive", "mid_range_planner"}));
+  odometry_->health().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"mid_range_planner"}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
   can_control_->output().let().reserve(rt::let_depth(schedule_, "can_control", {"odometry_ingest", HealthMonitorTask::kName}));
   local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
@@ -311,7 +313,8 @@ std::string SimApp::summary_fields() const {
   };
   text += ",\n  \"faults_injected\": " + std::to_string(platform_->faults().count()) +
           ",\n  \"faults_not_applicable\": " + std::to_string(platform_->faults().not_applicable());
-  text += ",\n  \"odometry_switches\": " + std::to_string(odometry_->switches());
+  text += ",\n  \"odometry_switches\": " + std::to_string(odometry_->switches()) +
+          ",\n  \"slip_marks\": " + std::to_string(mid_range_planner_->slip_marks());
   per_source("odometry_followed_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.followed_s); });
   per_source("odometry_flagged_s", [&](const OdometryIngestTask::SourceRecord& r) { return seconds(r.flagged_s); });
   per_source("odometry_flags_seen", [](const OdometryIngestTask::SourceRecord& r) {

@@ -138,6 +138,30 @@ TEST(HealthMonitor, TaskHealthAtSafeStopStopsTheRobot) {
   EXPECT_EQ(d.recoveries, 0u);
 }
 
+// Round a circle of 1.5 m radius about (2, 1.5) at 0.5 m/s from `run`'s time on, until the
+// monitor is no longer nominal; returns the steps that took (at most 1,000).
+int circle(MadeUpRun& run) {
+  for (int i = 1; i <= 1000; ++i) {
+    const double a = 0.05 * i / 1.5;
+    run.t_ns += kStepNs;
+    run.in.time_ns = run.t_ns;
+    run.in.pose = {2 + 1.5 * std::sin(a), 1.5 - 1.5 * std::cos(a), a};
+    run.in.plan = LocalPlanStatus::kMoving;
+    run.in.commanded = {0.5, 0, 0.5 / 1.5};
+    if (run.monitor.step(run.in).mode != NavMode::kNominal) return i;
+  }
+  return 1000;
+}
+
+// Over 3 s the circling robot moves 1.4 m of the 1.5 m it is told: progress by the short
+// window. Over 30 s it drives 15 m and ends up 2.9 m from where it began: less than a fifth.
+TEST(HealthMonitor, CirclingIsNoProgressToo) {
+  MadeUpRun run;
+  EXPECT_EQ(circle(run), 301);  // the first sample, at the first step, is 30 s old
+  EXPECT_EQ(run.monitor.decision().trouble, Trouble::kNoProgress);
+  EXPECT_EQ(run.monitor.decision().behaviour, Recovery::kBacktrack);
+}
+
 TEST(HealthMonitor, BlindTooLongStopsTheRobotSafelyAndShorterIsAnEpisode) {
   HealthMonitor monitor{config()};
   const auto watch = [&](double t_s, double costmap_s) {
@@ -207,8 +231,8 @@ TEST(HealthMonitor, GettingAwayFromTheTroubleResetsTheLadder) {
   EXPECT_EQ(backtracks, 3);  // a ladder of one backtrack, reset each time
 }
 
-// Circling on the spot of its trouble — 20 m of travel, never 5 m from where it arose —
-// is no progress: the next trouble climbs on, and a ladder of one backtrack is spent.
+// Circling on the spot of its trouble — 15 m of travel, never 5 m from where it arose —
+// resets nothing, and is itself no progress: a ladder of one backtrack is spent.
 TEST(HealthMonitor, CirclingWhereTheTroubleAroseDoesNotResetTheLadder) {
   MadeUpRun run;
   double x = 0;
@@ -219,17 +243,7 @@ TEST(HealthMonitor, CirclingWhereTheTroubleAroseDoesNotResetTheLadder) {
   const double back = run.monitor.decision().goal.x_m;
   run.step(back, LocalPlanStatus::kMoving, -0.3);
   ASSERT_EQ(run.monitor.decision().mode, NavMode::kNominal);
-  for (int i = 1; i <= 400; ++i) {  // a circle of 1.5 m radius about (2, 1.5), at 0.5 m/s
-    const double a = 0.05 * i / 1.5;
-    run.t_ns += kStepNs;
-    run.in.time_ns = run.t_ns;
-    run.in.pose = {2 + 1.5 * std::sin(a), 1.5 - 1.5 * std::cos(a), a};
-    run.in.plan = LocalPlanStatus::kMoving;
-    run.in.commanded = {0.5, 0, 0.5 / 1.5};
-    ASSERT_EQ(run.monitor.step(run.in).mode, NavMode::kNominal) << i;
-  }
-  while (run.step(2.0).mode == NavMode::kNominal) {
-  }
+  EXPECT_EQ(circle(run), 301);
   EXPECT_EQ(run.monitor.decision().mode, NavMode::kSafeStop);
   EXPECT_EQ(run.monitor.decision().stop, StopReason::kLadderSpent);
 }

@@ -103,6 +103,26 @@ TEST(PlannedDrive, BoxedInTheHuskyClimbsTheNoRouteLadderAndStopsSafely) {
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
 
+// A non-geometric hazard: mud no layer sees. The Husky drives in and its wheels slip; the
+// odometry multiplexer says so, and the cost to go marks the ground round it. No progress
+// twice, three recoveries (two backtracks and one along the clearest bearing), two of which
+// got it out; then the way leads round the marked mud, and the Husky reaches the goal.
+TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
+  const std::string dir = fresh_dir("planned-mud-detour");
+  ASSERT_EQ(record_sim(dir, test_world("mud_detour"), "husky", 0, std::nullopt, true, "", "planned"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
+  EXPECT_NE(summary.find("\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]"), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "slip_marks"), 56.0) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0}"), std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 0}"),
+            std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 2.0) << summary;
+  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
+}
+
 // Under the scripted drive the planners move nothing: in the same pen the script drives
 // into the wall, and the health monitor, judging nothing, recovers nothing.
 TEST(PlannedDrive, UnderTheScriptedDriveTheMonitorRecoversNothing) {
