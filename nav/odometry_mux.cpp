@@ -117,7 +117,8 @@ bool OdometryMux::observe(OdometrySourceId id, const OdometrySample& sample) noe
   if (!following_ || followed_ != id) return false;
   if ((flags & (odometry_flag::kSpeed | odometry_flag::kAcceleration)) != 0) {
     anchor(sample);  // the output holds; the source goes on from here
-    if (id == reference_) rehome();
+    // The reference jumped while saying all was well: its frame moved, not the robot.
+    if (id == reference_ && (flags & (odometry_flag::kDegraded | odometry_flag::kCovariance)) == 0) rehome();
     return false;
   }
   follow(sample);
@@ -224,9 +225,14 @@ bool OdometryMux::update(std::int64_t now_ns) noexcept {
     if (silent) s.flags |= odometry_flag::kTimedOut;
   }
   judge_consistency(now_ns);
+  // While the reference is not followed: did it mislead (jump, outvoted), or was it out —
+  // silent, or noisy by its own account (dust makes it jump too, but says so)?
   constexpr std::uint16_t kMisleading = odometry_flag::kSpeed | odometry_flag::kAcceleration | odometry_flag::kInconsistent;
-  if (following_ && followed_ != reference_ && (sources_[index(reference_)].flags & kMisleading) != 0) {
-    reference_misled_ = true;
+  constexpr std::uint16_t kOut = odometry_flag::kTimedOut | odometry_flag::kDegraded | odometry_flag::kCovariance;
+  if (following_ && followed_ != reference_) {
+    const std::uint16_t flags = sources_[index(reference_)].flags;
+    reference_misled_ = reference_misled_ || (flags & kMisleading) != 0;
+    reference_out_ = reference_out_ || (flags & kOut) != 0;
   }
 
   if (!following_) {
@@ -271,8 +277,8 @@ bool OdometryMux::update(std::int64_t now_ns) noexcept {
   const bool holds = next.latest().stamp_ns <= output_.stamp_ns;  // its newest is no newer than the output
   const bool found = !holds && next.at(output_.stamp_ns, nanoseconds(config_.timeout_s), there);
   anchor(found ? there : next.latest());
-  if (followed_ == reference_ && reference_misled_) rehome();
-  reference_misled_ = false;
+  if (followed_ == reference_ && reference_misled_ && !reference_out_) rehome();
+  if (followed_ == reference_) reference_misled_ = reference_out_ = false;
   if (found) {
     follow(next.latest());
   } else if (!holds) {

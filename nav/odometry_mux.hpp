@@ -34,9 +34,9 @@
 // whatever the others drifted; once it is followed again the output glides back onto it
 // at no more than glide_mps and glide_degps, so that the goals stay where they are and the
 // pose still never jumps. An outage that was the reference's own fault — it jumped, or
-// the others outvoted it — moved its frame, not the robot: the output then keeps its own
-// and glides back to where the reference stood when it went wrong. Preallocated: nothing
-// allocates.
+// the others outvoted it, while it said nothing was wrong — moved its frame, not the
+// robot: the output then keeps its own and glides back to where the reference stood when
+// it went wrong. Preallocated: nothing allocates.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -154,7 +154,9 @@ class OdometryMux {
   std::int64_t first_update_ns_ = -1;
   Pose2D offset_, home_;  // the followed source into the output; the reference's where it is right
   double offset_z_m_ = 0, home_z_m_ = 0;
-  bool reference_misled_ = false;  // the reference jumped or was outvoted since it was last followed
+  // Since the reference was last followed: it jumped or was outvoted; it was silent or
+  // said it was degraded.
+  bool reference_misled_ = false, reference_out_ = false;
   OdometrySample output_;
   std::uint32_t switches_ = 0;
   std::uint64_t dropped_ = 0;

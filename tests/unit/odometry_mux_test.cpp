@@ -117,6 +117,29 @@ TEST(OdometryMux, AfterAnOutageOfTheMapSourceThePoseGlidesBackOntoIt) {
   EXPECT_NEAR(b.mux.pose().x_m, 14.0, 1e-9);
 }
 
+// Dust makes an estimator jump as well as say it is degraded: an outage, not a moved
+// frame, so the pose glides back onto it as after silence.
+TEST(OdometryMux, AfterADegradedSpellWithJumpsThePoseStillGlidesBack) {
+  Bench b;
+  b.speed_scale = {1.1, 1.0, 1.1};
+  b.fault[1] = [](std::int64_t t, OdometrySample& s) {
+    s.degraded = t > 3000 * kMs && t <= 4000 * kMs;
+    if (s.degraded) s.y_m += t % (200 * kMs) == 0 ? 0.5 : -0.5;  // 10 m/s from sample to sample
+    return true;
+  };
+  b.run_until(3100 * kMs);
+  EXPECT_EQ(b.mux.followed(), Id::kVio);
+  // Its jumps stay in its window until 5.5 s; followed again 2 s later, 0.45 m long
+  // (the VIO's 10 % since 3 s), it glides back by 20 s.
+  b.run_until(7580 * kMs);
+  EXPECT_EQ(b.mux.followed(), Id::kVio);
+  b.run_until(7600 * kMs);
+  EXPECT_EQ(b.mux.followed(), Id::kLio);
+  b.run_until(20000 * kMs);
+  EXPECT_NEAR(b.mux.pose().x_m, 20.0, 1e-9);
+  EXPECT_NEAR(b.mux.pose().y_m, 0.0, 1e-9);
+}
+
 TEST(OdometryMux, ADriftingSourceIsOutvotedByTheTwoThatAgree) {
   Bench b;
   b.fault[1] = [](std::int64_t t, OdometrySample& s) {
