@@ -2,13 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace talus::nav {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-double wrap(double angle_rad) noexcept { return std::remainder(angle_rad, kTwoPi); }
 Pose2D planar(const OdometrySample& s) noexcept { return {s.x_m, s.y_m, s.yaw_rad}; }
 // How bad a source's flags are, for choosing among sources none of which may be followed:
 // clean but not yet for recover_s; outvoted or slipping; noisy by its own account; jumping;
@@ -65,7 +62,7 @@ bool OdometryMux::Source::at(std::int64_t stamp_ns, std::int64_t max_gap_ns, Odo
       out.x_m += f * (after->x_m - s.x_m);
       out.y_m += f * (after->y_m - s.y_m);
       out.z_m += f * (after->z_m - s.z_m);
-      out.yaw_rad = wrap(s.yaw_rad + f * wrap(after->yaw_rad - s.yaw_rad));
+      out.yaw_rad = wrap_angle(s.yaw_rad + f * wrap_angle(after->yaw_rad - s.yaw_rad));
       out.roll_rad += f * (after->roll_rad - s.roll_rad);
       out.pitch_rad += f * (after->pitch_rad - s.pitch_rad);
       return true;
@@ -86,7 +83,7 @@ bool OdometryMux::observe(OdometrySourceId id, const OdometrySample& sample) noe
     }
     const double dt_s = seconds(sample.stamp_ns - last.stamp_ns);
     const double vx = (sample.x_m - last.x_m) / dt_s, vy = (sample.y_m - last.y_m) / dt_s;
-    const double turn_rate = std::abs(wrap(sample.yaw_rad - last.yaw_rad)) / dt_s;
+    const double turn_rate = std::abs(wrap_angle(sample.yaw_rad - last.yaw_rad)) / dt_s;
     if (std::hypot(vx, vy) > config_.max_speed_mps || turn_rate > config_.max_yaw_rate_radps) {
       flags |= odometry_flag::kSpeed;
       source.has_velocity = false;  // a jump's velocity says nothing of the next sample's acceleration
@@ -132,14 +129,14 @@ bool OdometryMux::motion(const Source& source, std::int64_t from_ns, std::int64_
     return false;
   }
   const Pose2D m = relative(planar(a), planar(b));
-  out = {m.x_m, m.y_m, wrap(m.yaw_rad)};
+  out = {m.x_m, m.y_m, wrap_angle(m.yaw_rad)};
   return true;
 }
 
 bool OdometryMux::agree(const Motion& a, const Motion& b) const noexcept {
   const double longest = std::max(std::hypot(a.forward_m, a.left_m), std::hypot(b.forward_m, b.left_m));
   return std::hypot(a.forward_m - b.forward_m, a.left_m - b.left_m) <= config_.consistency_m + config_.consistency_ratio * longest &&
-         std::abs(wrap(a.turn_rad - b.turn_rad)) <= config_.consistency_yaw_rad;
+         std::abs(wrap_angle(a.turn_rad - b.turn_rad)) <= config_.consistency_yaw_rad;
 }
 
 void OdometryMux::judge_consistency(std::int64_t now_ns) noexcept {
@@ -207,7 +204,7 @@ void OdometryMux::follow(const OdometrySample& sample) noexcept {
     const double step_m = config_.glide_mps * dt_s, step_rad = config_.glide_radps * dt_s;
     const double dx = home.x_m - p.x_m, dy = home.y_m - p.y_m, off_m = std::hypot(dx, dy);
     const double f = off_m > step_m ? step_m / off_m : 1.0;
-    p = {p.x_m + f * dx, p.y_m + f * dy, p.yaw_rad + std::clamp(wrap(home.yaw_rad - p.yaw_rad), -step_rad, step_rad)};
+    p = {p.x_m + f * dx, p.y_m + f * dy, p.yaw_rad + std::clamp(wrap_angle(home.yaw_rad - p.yaw_rad), -step_rad, step_rad)};
     z_m += std::clamp(sample.z_m + home_z_m_ - z_m, -step_m, step_m);
     offset_ = compose(p, relative(planar(sample), {}));
     offset_z_m_ = z_m - sample.z_m;
@@ -215,7 +212,7 @@ void OdometryMux::follow(const OdometrySample& sample) noexcept {
   output_ = sample;
   output_.x_m = p.x_m;
   output_.y_m = p.y_m;
-  output_.yaw_rad = wrap(p.yaw_rad);
+  output_.yaw_rad = wrap_angle(p.yaw_rad);
   output_.z_m = z_m;
 }
 

@@ -2,8 +2,12 @@
 // Poses and body twists in the plane, and where a twist held for a while takes a pose:
 // the arcs every planner and controller of nav/ reasons in (REP-103: x forward, y left).
 #include <cmath>
+#include <numbers>
 
 namespace talus::nav {
+
+// An angle in [-pi, pi].
+inline double wrap_angle(double angle_rad) noexcept { return std::remainder(angle_rad, 2 * std::numbers::pi); }
 
 struct Pose2D {
   double x_m = 0, y_m = 0, yaw_rad = 0;

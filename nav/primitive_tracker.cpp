@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 namespace talus::nav {
 
@@ -10,8 +9,6 @@ namespace {
 constexpr double kSearchStepS = 0.05;
 // A radian of heading weighs as much as this many metres when finding the nearest pose.
 constexpr double kHeadingWeightM = 0.3;
-
-double wrap(double a) noexcept { return std::remainder(a, 2 * std::numbers::pi); }
 }  // namespace
 
 Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std::int64_t now_ns) const noexcept {
@@ -19,15 +16,14 @@ Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std
   if (plan.status != LocalPlanStatus::kMoving || !(age_s <= config_.max_age_s)) return {};
   const std::size_t f = plan.first, k = plan.continuation;
   // The robot in the primitive's frame.
-  const double c = std::cos(plan.origin.yaw_rad), s = std::sin(plan.origin.yaw_rad);
-  const double dx = pose.x_m - plan.origin.x_m, dy = pose.y_m - plan.origin.y_m;
-  const Pose2D robot{c * dx + s * dy, -s * dx + c * dy, wrap(pose.yaw_rad - plan.origin.yaw_rad)};
+  Pose2D robot = relative(plan.origin, pose);
+  robot.yaw_rad = wrap_angle(robot.yaw_rad);
 
   const double duration = library_.duration_s(f, k);
   double best_t = 0, best = std::numeric_limits<double>::infinity();
   for (double t = 0; t <= duration + 1e-9; t += kSearchStepS) {
     const Pose2D r = library_.pose_at(f, k, t);
-    const double heading = kHeadingWeightM * wrap(r.yaw_rad - robot.yaw_rad);
+    const double heading = kHeadingWeightM * wrap_angle(r.yaw_rad - robot.yaw_rad);
     const double d = (r.x_m - robot.x_m) * (r.x_m - robot.x_m) + (r.y_m - robot.y_m) * (r.y_m - robot.y_m) + heading * heading;
     if (d < best) {
       best = d;
@@ -40,7 +36,7 @@ Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std
   const double cy = std::cos(robot.yaw_rad), sy = std::sin(robot.yaw_rad);
   const double ex = cy * (r.x_m - robot.x_m) + sy * (r.y_m - robot.y_m);
   const double ey = -sy * (r.x_m - robot.x_m) + cy * (r.y_m - robot.y_m);
-  const double eyaw = wrap(r.yaw_rad - robot.yaw_rad);
+  const double eyaw = wrap_angle(r.yaw_rad - robot.yaw_rad);
   Twist2D out;
   out.speed_mps = u.speed_mps * std::cos(eyaw) + config_.k_along * ex;
   out.yaw_rate_radps = u.yaw_rate_radps + u.speed_mps * (config_.k_cross * ey + config_.k_yaw * std::sin(eyaw)) +

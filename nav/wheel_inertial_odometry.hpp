@@ -4,9 +4,7 @@
 // does not, so the heading is the gyro's; what the wheels cannot know — slip — is the
 // multiplexer's to judge against the other sources (nav/odometry_mux.hpp). Its frame
 // starts where the first call finds it.
-#include <cmath>
 #include <cstdint>
-#include <numbers>
 
 #include "nav/odometry_mux.hpp"
 #include "nav/planar_motion.hpp"
@@ -25,7 +23,7 @@ class WheelInertialOdometry {
           advance({pose_.x_m, pose_.y_m, pose_.yaw_rad}, twist_, static_cast<double>(stamp_ns - pose_.stamp_ns) * 1e-9);
       pose_.x_m = p.x_m;
       pose_.y_m = p.y_m;
-      pose_.yaw_rad = std::remainder(p.yaw_rad, 2.0 * std::numbers::pi);
+      pose_.yaw_rad = wrap_angle(p.yaw_rad);
     }
     if (!started_ || stamp_ns > pose_.stamp_ns) pose_.stamp_ns = stamp_ns;
     started_ = true;
