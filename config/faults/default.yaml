@@ -1,8 +1,8 @@
 # The built-in fault set (`talus sim --faults default`): one of each fault the simulator
 # injects, spread over a mission so that each has settled before the next (a 600 s mission
 # on the mine). What each does: platform/sim/fault_script.hpp. The drive faults act on the
-# robot's first CAN drive; the legged Spot has none, and its summary counts them as not
-# applicable.
+# robot's first CAN drive and the bus faults on the drives' bus; the legged Spot has neither,
+# and its summary counts them as not applicable.
 faults:
   - {at_s: 30, fault: odometry_jump, source: lio, m: 1.0}
   - {at_s: 70, fault: odometry_drift, source: lio, mps: 0.3, for_s: 10}
@@ -12,5 +12,6 @@ faults:
   - {at_s: 240, fault: heartbeat_lost, for_s: 1}
   - {at_s: 280, fault: drive_fault}
   - {at_s: 320, fault: bus_off, for_s: 0.5}
+  - {at_s: 340, fault: can_drop, fraction: 0.1, for_s: 10}
   - {at_s: 360, fault: odometry_stop, source: vio, for_s: 20}
   - {at_s: 400, fault: mud, radius_m: 3, slip: 0.6, sink_mps: 0.05}

@@ -22,7 +22,8 @@ FaultInjector::FaultInjector(std::vector<Fault> faults, std::size_t lidars, bool
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     if (has_area(faults_[i].kind)) area_[i] = next_area++;
     const FaultKind k = faults_[i].kind;
-    const bool on_drives = k == FaultKind::kHeartbeatLost || k == FaultKind::kDriveFault || k == FaultKind::kBusOff;
+    const bool on_drives = k == FaultKind::kHeartbeatLost || k == FaultKind::kDriveFault || k == FaultKind::kBusOff ||
+                           k == FaultKind::kCanDrop;
     not_applicable_ += on_drives && !can_drives;
   }
 }
@@ -46,6 +47,7 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
   std::fill(lidar_silent_.begin(), lidar_silent_.end(), false);
   for (EstimatorFault& e : estimators_) e.silent = false;
   bus_off_ = false;
+  can_loss_ = 0;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const Fault& f = faults_[i];
     const bool active = f.active_at(t);
@@ -86,6 +88,7 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
         break;
       case FaultKind::kOdometryStop: estimator.silent = true; break;
       case FaultKind::kBusOff: bus_off_ = true; break;
+      case FaultKind::kCanDrop: can_loss_ = std::max(can_loss_, f.fraction); break;
       case FaultKind::kHeartbeatLost:
       case FaultKind::kDriveFault: break;  // the emulators': drive_faults()
       case FaultKind::kTaskOverrun: break;  // the executive's: OverrunInjector

@@ -1,8 +1,9 @@
 #pragma once
 // Applies a fault script (platform/sim/fault_script.hpp) to the simulated platform as
 // simulated time passes: switches the faulted world's areas, says which lidars are silent,
-// how far each external estimator is off and whether it is silent, and whether the drives'
-// bus is held bus-off; the drives' own faults go to a drivers::cia402::DriveFaultScript.
+// how far each external estimator is off and whether it is silent, whether the drives'
+// bus is held bus-off and how many of its frames are lost; the drives' own faults go to a
+// drivers::cia402::DriveFaultScript.
 // Sized at construction: a step allocates nothing.
 #include <array>
 #include <vector>
@@ -33,6 +34,8 @@ class FaultInjector {
     return estimators_[static_cast<std::size_t>(source)];
   }
   bool bus_off() const noexcept { return bus_off_; }
+  // The probability a frame on the drives' bus is lost (platform/sim/lossy_can_bus.hpp).
+  double can_loss() const noexcept { return can_loss_; }
   // The drives' faults in the emulators' terms; empty without any.
   std::vector<drivers::cia402::DriveFault> drive_faults() const;
   std::size_t count() const noexcept { return faults_.size(); }
@@ -47,6 +50,7 @@ class FaultInjector {
   std::vector<bool> lidar_silent_;
   std::array<EstimatorFault, 2> estimators_{};
   bool bus_off_ = false;
+  double can_loss_ = 0;
   std::size_t not_applicable_ = 0;
 };
 

@@ -11,7 +11,7 @@ namespace {
 constexpr FaultKind kKinds[] = {FaultKind::kLidarSilent,  FaultKind::kLidarsSilent,  FaultKind::kDust,
                                 FaultKind::kMud,          FaultKind::kOdometryJump,  FaultKind::kOdometryDrift,
                                 FaultKind::kOdometryStop, FaultKind::kHeartbeatLost, FaultKind::kDriveFault,
-                                FaultKind::kBusOff,       FaultKind::kTaskOverrun};
+                                FaultKind::kBusOff,       FaultKind::kCanDrop,       FaultKind::kTaskOverrun};
 }  // namespace
 
 const char* to_string(FaultKind kind) noexcept {
@@ -26,6 +26,7 @@ const char* to_string(FaultKind kind) noexcept {
     case FaultKind::kHeartbeatLost: return "heartbeat_lost";
     case FaultKind::kDriveFault: return "drive_fault";
     case FaultKind::kBusOff: return "bus_off";
+    case FaultKind::kCanDrop: return "can_drop";
     case FaultKind::kTaskOverrun: return "task_overrun";
   }
   return "?";
@@ -48,7 +49,7 @@ std::vector<Fault> parse_fault_script(const std::string& text, const std::string
     if (found == std::end(kKinds)) {
       r.fail(n["fault"], at + ".fault",
              "'" + kind + "': lidar_silent, lidars_silent, dust, mud, odometry_jump, odometry_drift, odometry_stop, "
-             "heartbeat_lost, drive_fault, bus_off or task_overrun");
+             "heartbeat_lost, drive_fault, bus_off, can_drop or task_overrun");
     }
     f.kind = *found;
     f.at_s = r.required_in_range<double>(n, "at_s", at, 0.0, 1e6);
@@ -124,6 +125,11 @@ std::vector<Fault> parse_fault_script(const std::string& text, const std::string
         r.allow_only(n, at, {"at_s", "fault", "node", "code"});
         drive();
         f.code = static_cast<std::uint16_t>(r.in_range<std::uint32_t>(n, "code", at, r.optional<std::uint32_t>(n, "code", at, 0x2310), 0, 0xFFFF));
+        break;
+      case FaultKind::kCanDrop:
+        r.allow_only(n, at, {"at_s", "fault", "fraction", "for_s"});
+        lasting();
+        f.fraction = r.required_in_range<double>(n, "fraction", at, 0.0, 1.0);
         break;
       case FaultKind::kTaskOverrun:
         r.allow_only(n, at, {"at_s", "fault", "task", "us", "for_s"});

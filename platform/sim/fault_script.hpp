@@ -18,10 +18,11 @@
 //   heartbeat_lost  drive `node` sends no heartbeat for for_s
 //   drive_fault     drive `node` faults with error `code` (default 0x2310, over-current)
 //   bus_off         the drives' bus is bus-off for for_s, however often the master restarts it
+//   can_drop        each frame on the drives' bus is lost with probability `fraction`, for for_s
 //   task_overrun    task `task` (the schedule's name) takes `us` longer in every instance
 //                   for for_s: a real overrun, which the task health judges
 // A drive fault without `node` is the robot's first drive's. A robot without CAN drives (the
-// legged one) has nothing for the three drive faults to act on: they are kept, and counted
+// legged one) has nothing for the four drive and bus faults to act on: they are kept, and counted
 // as not applicable (FaultInjector::not_applicable()).
 // Parsed at start-up; the simulator applies it as time passes, allocation-free.
 #include <cstdint>
@@ -34,7 +35,7 @@ namespace talus::platform::sim {
 
 enum class FaultKind : std::uint8_t {
   kLidarSilent, kLidarsSilent, kDust, kMud, kOdometryJump, kOdometryDrift, kOdometryStop, kHeartbeatLost,
-  kDriveFault, kBusOff, kTaskOverrun,
+  kDriveFault, kBusOff, kCanDrop, kTaskOverrun,
 };
 const char* to_string(FaultKind kind) noexcept;
 
@@ -47,6 +48,7 @@ struct Fault {
   FaultedEstimator source = FaultedEstimator::kLio;
   double m = 0, mps = 0;                          // odometry_jump, odometry_drift
   double radius_m = 0, density = 0, slip = 0, sink_mps = 0;  // dust, mud
+  double fraction = 0;                            // can_drop
   std::uint8_t node = 0;                          // heartbeat_lost, drive_fault; 0: none
   std::uint16_t code = 0x2310;
   std::string task;                               // task_overrun

@@ -283,10 +283,13 @@ std::string SimApp::summary_fields() const {
                   ",\n  \"can_drive_faults\": %" PRIu64 ",\n  \"can_heartbeats_lost\": %" PRIu64
                   ",\n  \"can_drives_failed\": %" PRIu64 ",\n  \"can_deadline_misses\": %" PRIu64
                   ",\n  \"can_frames_sent\": %" PRIu64 ",\n  \"can_frames_received\": %" PRIu64
-                  ",\n  \"can_frames_foreign\": %" PRIu64 ",\n  \"can_frames_malformed\": %" PRIu64,
+                  ",\n  \"can_frames_foreign\": %" PRIu64 ",\n  \"can_frames_malformed\": %" PRIu64
+                  ",\n  \"can_frames_lost\": %" PRIu64
+                  ",\n  \"can_master_heartbeats_missed\": %" PRIu64,
                   master->drive_count(), can.enabled_after_s, can.events, master->events_lost(), can.safety_stops,
                   can.faults, can.heartbeats_lost, can.failed, can.deadline_misses, bus.received, bus.sent,
-                  master->counters().foreign_frames, malformed);
+                  master->counters().foreign_frames, malformed, platform_->can_frames_lost(),
+                  platform_->drive_consumer_timeouts());
     text += buffer;
   }
   const PlanState& plans = local_planner_->state();

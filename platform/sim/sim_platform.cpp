@@ -31,7 +31,7 @@ SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const Sim
       due_(kCastBatch),
       cast_pool_(config.threads) {
   if (robot.can) {
-    can_ = std::make_unique<SimulatedDrives>(robot);
+    can_ = std::make_unique<SimulatedDrives>(robot, seed);
     if (auto drive_faults = faults_.drive_faults(); !drive_faults.empty()) can_->faults.emplace(std::move(drive_faults));
   }
   for (std::size_t unit = 0; unit < robot.lidars.size(); ++unit) {
@@ -49,8 +49,9 @@ SimPlatform::SimulatedLidar::SimulatedLidar(const LidarMount& mount, const Lidar
 
 // Under virtual time the frames the drives make ahead of the polling tick wait for it
 // (start_thread() lets real time see them at once, as it sees packets).
-SimPlatform::SimulatedDrives::SimulatedDrives(const RobotConfig& robot)
-    : drive_end(network.attach("drives")), master_end(network.attach("drives")), roles(robot.can->roles),
+SimPlatform::SimulatedDrives::SimulatedDrives(const RobotConfig& robot, std::uint64_t seed)
+    : drive_end(network.attach("drives")), master_end(network.attach("drives")), lossy_end(*drive_end, seed),
+      roles(robot.can->roles),
       source(*master_end, true), sink(*master_end) {
   for (const auto& drive : robot.can->master.drives) {
     drives.emplace_back(drivers::cia402::DriveEmulatorConfig{drive.node, drive.units, 0.05, 20'000'000, true});
@@ -67,7 +68,8 @@ BodyCommand SimPlatform::step_drives() {
   if (can_->faults) can_->faults->apply_due(time_ns_, can_->drives);
   // Bus-off is injected again every step it lasts: the master's restarts do not end it.
   if (faults_.bus_off()) can_->network.set_state("drives", drivers::CanBusState::kBusOff);
-  drivers::cia402::serve_drives(*can_->drive_end, can_->drives, time_ns_);
+  can_->lossy_end.set_loss(faults_.can_loss());
+  drivers::cia402::serve_drives(can_->lossy_end, can_->drives, time_ns_);
   for (std::size_t i = 0; i < can_->drives.size(); ++i) {
     const auto velocity = static_cast<std::int32_t>(std::lround(can_->drives[i].velocity()));
     can_->wheel_radps[i] = drivers::cia402::wheel_radps_from_drive(can_->units[i], velocity);

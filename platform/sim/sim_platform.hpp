@@ -32,6 +32,7 @@
 #include "platform/robot/robot_config.hpp"
 #include "drivers/body_velocity_datagram.hpp"
 #include "platform/sim/fault_injector.hpp"
+#include "platform/sim/lossy_can_bus.hpp"
 #include "platform/sim/faulted_world.hpp"
 #include "platform/sim/fork_join.hpp"
 #include "platform/sim/lidar_sim.hpp"
@@ -85,6 +86,14 @@ class SimPlatform {
   rt::LiveSink* can_transmit() noexcept { return can_ ? &can_->sink : nullptr; }
   // The drives' end of the bus: what they received (the master's frames) and sent.
   drivers::CanBusCounters can_counters() const noexcept { return can_ ? can_->drive_end->counters() : drivers::CanBusCounters{}; }
+  // Frames a can_drop fault lost, either way.
+  std::uint64_t can_frames_lost() const noexcept { return can_ ? can_->lossy_end.lost() : 0; }
+  // How often a drive's consumer found the master's heartbeat missing, all drives told.
+  std::uint64_t drive_consumer_timeouts() const noexcept {
+    std::uint64_t n = 0;
+    if (can_) for (const auto& drive : can_->drives) n += drive.consumer_timeouts();
+    return n;
+  }
 
   const RobotSim& robot() const noexcept { return robot_; }
   const FaultInjector& faults() const noexcept { return faults_; }
@@ -164,9 +173,10 @@ class SimPlatform {
   // The drives on their bus: the emulators behind one endpoint, the master's endpoint
   // behind the control task's ports.
   struct SimulatedDrives {
-    explicit SimulatedDrives(const RobotConfig& robot);
+    SimulatedDrives(const RobotConfig& robot, std::uint64_t seed);
     drivers::VirtualCanNetwork network;
     std::unique_ptr<drivers::VirtualCanBus> drive_end, master_end;
+    LossyCanBus lossy_end;  // the drive end as the emulators use it
     std::vector<drivers::cia402::Cia402DriveEmulator> drives;
     std::vector<drivers::cia402::DriveUnits> units;
     std::vector<DriveRole> roles;

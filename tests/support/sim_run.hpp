@@ -18,14 +18,15 @@ namespace talus::testing {
 // `world` and `robot`: built-in names or paths. Returns the exit code.
 // `sim_config` replaces config/sim.yaml when given. `drive`: "scripted" (the world's
 // scripted drive, tracked: what the perception tests measure along) or "planned".
-// `faults`: a fault set or file (talus sim --faults).
+// `faults`: a fault set or file (talus sim --faults). `mode`: "virtual" or "realtime".
 inline int record_sim(const std::string& dir, const std::string& world, const std::string& robot,
                       std::uint64_t seed = 0, std::optional<double> duration_s = std::nullopt,
                       bool verify_after = true, const std::string& sim_config = "",
-                      const std::string& drive = "scripted", const std::string& faults = "") {
+                      const std::string& drive = "scripted", const std::string& faults = "",
+                      const std::string& mode = "virtual") {
   platform::cli::RecordRequest r;
   r.header.app = "sim";
-  r.header.mode = "virtual";
+  r.header.mode = mode;
   r.header.build = "test";
   r.header.seed = seed;
   platform::sim::add_sim_documents(r.header, {world, robot, sim_config, "", "", drive, faults});

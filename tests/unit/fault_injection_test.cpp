@@ -141,6 +141,30 @@ TEST(FaultInjection, TheBusGoesOffTheMasterRestartsIt) {
   EXPECT_EQ(summary_number(s, "drives_down_episodes"), 1.0) << s;
 }
 
+TEST(FaultInjection, ATenthOfTheCanFramesLostTheMasterRidesItOut) {
+  const std::string s = run_with("can-drop", "{at_s: 10, fault: can_drop, fraction: 0.1, for_s: 10}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "can_frames_lost"), 680.0) << s;
+  // Twice the drives' consumers missed the master's heartbeat (both in the same period) and
+  // left operation; the master stopped the bus once and enabled them again. Its own consumer
+  // of theirs never timed out.
+  EXPECT_EQ(summary_number(s, "can_master_heartbeats_missed"), 2.0) << s;
+  EXPECT_EQ(summary_number(s, "can_safety_stops"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "can_heartbeats_lost"), 0.0) << s;
+  EXPECT_EQ(summary_number(s, "drives_down_episodes"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 43.18) << s;  // 42.77 s without the fault
+}
+
+TEST(FaultInjection, MostCanFramesLostTheMasterGivesUpOnTheDrivesAndTheRobotStopsSafely) {
+  const std::string s = run_with("can-drop-most", "{at_s: 10, fault: can_drop, fraction: 0.6, for_s: 10}");
+  expect_whole_and_safe(s);
+  EXPECT_EQ(summary_number(s, "can_frames_lost"), 2675.0) << s;
+  EXPECT_EQ(summary_number(s, "can_drives_failed"), 2.0) << s;  // out of tries: final (cia402_drive_link.hpp)
+  EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"drives down\"")) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 22.16) << s;  // drives_down_s after they went
+  EXPECT_EQ(summary_number(s, "recoveries"), 0.0) << s;
+}
+
 TEST(FaultInjection, ATaskOverrunsItsBudgetItIsCountedAndTheScheduleHolds) {
   // Under virtual time an overrun delays no other task (logical execution time), so the
   // task health, which judges completions and deadline misses, has nothing to escalate.
@@ -148,6 +172,28 @@ TEST(FaultInjection, ATaskOverrunsItsBudgetItIsCountedAndTheScheduleHolds) {
   expect_goal(s);
   EXPECT_GE(summary_number(s, "overruns"), 200.0) << s;  // every one of its 200 instances in the 20 s
   EXPECT_EQ(summary_number(s, "sim_time_s"), 42.77) << s;  // as without the fault
+}
+
+// In real time the same fault, made longer than the task's period, is a missed deadline in
+// every health window: the task health escalates warn, recovery request, safe stop over
+// three windows of 0.1 s and the health monitor holds the robot. Real time on a shared
+// machine is not exact, so the bounds are coarse, and the recording is not replayed: with
+// deadlines missed, logical execution time no longer promises identical values.
+TEST(FaultInjection, InRealTimeATaskOverrunningItsPeriodStopsTheRobotSafely) {
+  const std::string dir = fresh_dir("overrun-realtime");
+  const std::string faults = dir + "-faults.yaml";
+  std::ofstream(faults) << "faults:\n  - {at_s: 3, fault: task_overrun, task: local_planner, us: 250000, for_s: 10}\n";
+  ASSERT_EQ(record_sim(dir, test_world("open_run"), "husky", 0, 5.0, false, "", "planned", faults, "realtime"), 0);
+  const std::string s = read_text(dir + "/summary.json");
+  if (has(s, "\"safe_stop\": true") && summary_number(s, "safe_stop_time_s") < 3.0) {
+    GTEST_SKIP() << "this loaded machine missed deadlines before the fault began:\n" << s;
+  }
+  EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"task health\"")) << s;
+  EXPECT_GE(summary_number(s, "safe_stop_time_s"), 3.2) << s;  // three bad windows at the least
+  EXPECT_LE(summary_number(s, "safe_stop_time_s"), 4.0) << s;
+  EXPECT_GT(summary_number(s, "deadline_misses"), 0.0) << s;
+  EXPECT_EQ(summary_number(s, "critical_failures"), 0.0) << s;
+  EXPECT_EQ(summary_number(s, "log_records_dropped"), 0.0) << s;
 }
 
 TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {

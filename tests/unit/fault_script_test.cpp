@@ -9,6 +9,8 @@
 #include "platform/robot/robot_config.hpp"
 #include "platform/sim/fault_injector.hpp"
 #include "platform/sim/fault_script.hpp"
+#include "platform/sim/lossy_can_bus.hpp"
+#include "drivers/virtual_can_bus.hpp"
 
 namespace talus::platform::sim {
 namespace {
@@ -21,7 +23,7 @@ const std::vector<std::string> kTasks = {"short_range", "local_planner"};
 TEST(FaultScript, TheBuiltInSetHasOneOfEachInTimeOrder) {
   const std::string file = std::string(TALUS_SOURCE_DIR) + "/config/faults/default.yaml";
   const std::vector<Fault> faults = parse_fault_script(read_config_text(file), file, robot("husky"), kTasks);
-  ASSERT_EQ(faults.size(), 10u);
+  ASSERT_EQ(faults.size(), 11u);
   EXPECT_EQ(faults.front().kind, FaultKind::kOdometryJump);
   EXPECT_DOUBLE_EQ(faults.front().at_s, 30.0);
   EXPECT_EQ(faults[5].kind, FaultKind::kHeartbeatLost);
@@ -31,7 +33,7 @@ TEST(FaultScript, TheBuiltInSetHasOneOfEachInTimeOrder) {
   // The legged Spot has no CAN drive for the drive faults: they are kept and act on none.
   const std::vector<Fault> spot = parse_fault_script(read_config_text(file), file, robot("spot"), kTasks);
   EXPECT_EQ(spot[5].node, 0);
-  EXPECT_EQ(FaultInjector(spot, 1, false).not_applicable(), 3u);
+  EXPECT_EQ(FaultInjector(spot, 1, false).not_applicable(), 4u);
   EXPECT_EQ(FaultInjector(faults, 1, true).not_applicable(), 0u);
 }
 
@@ -63,7 +65,8 @@ TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
       "  - {at_s: 1, fault: odometry_drift, source: vio, mps: 0.5, for_s: 2}\n"
       "  - {at_s: 4, fault: odometry_jump, source: lio, m: 2}\n"
       "  - {at_s: 5, fault: lidar_silent, lidar: 0, for_s: 1}\n"
-      "  - {at_s: 5.5, fault: bus_off, for_s: 0.2}\n",
+      "  - {at_s: 5.5, fault: bus_off, for_s: 0.2}\n"
+      "  - {at_s: 6, fault: can_drop, fraction: 0.25, for_s: 0.5}\n",
       "faults.yaml", robot("husky"), kTasks);
   testing::AnalyticWorld flat([](double, double) { return 0.0f; });
   FaultedWorld world(flat, FaultInjector::areas(faults));
@@ -77,6 +80,10 @@ TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
     }
     if (t == 5'600'000'000) {
       EXPECT_TRUE(injector.bus_off());
+      EXPECT_EQ(injector.can_loss(), 0.0);
+    }
+    if (t == 6'250'000'000) {
+      EXPECT_EQ(injector.can_loss(), 0.25);
     }
   }
   EXPECT_NEAR(injector.estimator(FaultedEstimator::kVio).x_m, -1.0, 1e-6);  // 0.5 m/s for 2 s, to its left
@@ -84,6 +91,7 @@ TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
   EXPECT_NEAR(injector.estimator(FaultedEstimator::kLio).x_m, -2.0, 1e-9);
   EXPECT_FALSE(injector.lidar_silent(0));
   EXPECT_FALSE(injector.bus_off());
+  EXPECT_EQ(injector.can_loss(), 0.0);
 }
 
 TEST(FaultInjector, DustAndMudTakeTheWorldsGroundRoundTheRobotWhereTheyBegin) {
@@ -111,6 +119,31 @@ TEST(FaultInjector, DustAndMudTakeTheWorldsGroundRoundTheRobotWhereTheyBegin) {
   at(100.0, 30);
   EXPECT_EQ(world.surface(21, 0).slip, 0.6);
   EXPECT_EQ(world.surface(23, 0).slip, 0.0);
+}
+
+TEST(LossyCanBus, LosesTheSetShareOfFramesBothWaysTheSameOnesForTheSameSeed) {
+  const auto lost_of_2000 = [](std::uint64_t seed) {
+    drivers::VirtualCanNetwork network;
+    auto drives = network.attach("drives", 4096), master = network.attach("drives", 4096);
+    LossyCanBus lossy(*drives, seed);
+    drivers::CanFrame frame;
+    frame.id = 0x181;
+    frame.dlc = 8;
+    for (int i = 0; i < 500; ++i) EXPECT_EQ(lossy.send(frame), drivers::CanSendResult::kSent);  // no loss set yet
+    lossy.set_loss(0.25);
+    for (int i = 0; i < 1000; ++i) EXPECT_EQ(lossy.send(frame), drivers::CanSendResult::kSent);  // the sender is not told
+    for (int i = 0; i < 1000; ++i) master->send(frame);
+    std::size_t received = 0;
+    for (drivers::CanFrame in; lossy.receive(in);) ++received;
+    std::size_t arrived = 0;
+    for (drivers::CanFrame in; master->receive(in);) ++arrived;
+    EXPECT_EQ(arrived + received + lossy.lost(), 2500u);
+    return lossy.lost();
+  };
+  const std::uint64_t lost = lost_of_2000(1);
+  EXPECT_EQ(lost, lost_of_2000(1));
+  EXPECT_NE(lost, lost_of_2000(2));
+  EXPECT_NEAR(static_cast<double>(lost), 500.0, 60.0);  // a quarter of 2,000, within 3 sigma
 }
 
 }  // namespace
