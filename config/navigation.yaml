@@ -124,6 +124,8 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   time_limit_s: {clear_maps: 5, backtrack: 15, max_clearance: 10, wall_follow: 20}
   blind_s: 10.0              # no costmap this long (every lidar silent): safe stop
   drives_down_s: 10.0        # a drive out of operation this long: safe stop
+  odometry_lost_s: 10.0      # no odometry source clean this long: safe stop
+  tip_margin_deg: 5          # trouble: leaning within this of the robot's max_tilt_deg
   ladder:                    # per trouble, the behaviours in turn; spent, the robot stops safely
     nothing_safe:            # no clear_maps: forgetting what was seen where the lidars are blind
                              # holds a robot that memory lets move (the X-Maxx on rough)
@@ -137,3 +139,5 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
     no_route:
       - {recovery: clear_maps, tries: 1}
       - {recovery: wall_follow, tries: 2}
+    tip_over:                # back down the way it came; twice there, and it stops before it tips
+      - {recovery: backtrack, tries: 2}

@@ -34,6 +34,7 @@ const char* to_string(StopReason reason) noexcept {
     case StopReason::kTaskHealth: return "task health";
     case StopReason::kBlind: return "blind";
     case StopReason::kDrivesDown: return "drives down";
+    case StopReason::kNoOdometry: return "no odometry";
   }
   return "?";
 }
@@ -56,7 +57,7 @@ const HealthDecision& HealthMonitor::step(const HealthInput& in) noexcept {
     return decision_;
   }
   if (in.route_done) return decision_;
-  if (blind_since_ns_ >= 0 || drives_down_since_ns_ >= 0) {
+  if (blind_since_ns_ >= 0 || drives_down_since_ns_ >= 0 || odometry_lost_since_ns_ >= 0) {
     // An input is missing: its own watch answers that, not a recovery behaviour.
     restart_watch();
     return decision_;
@@ -112,6 +113,11 @@ const HealthDecision& HealthMonitor::watch(const InputHealth& in) noexcept {
                   decision_.drives_down)) {
     stop(StopReason::kDrivesDown, in.time_ns);
   }
+  odometry_seen_ = odometry_seen_ || in.odometry_clean;
+  if (missing_for(odometry_lost_since_ns_, odometry_seen_ && !in.odometry_clean, in.time_ns, config_.odometry_lost_s,
+                  decision_.odometry_lost)) {
+    stop(StopReason::kNoOdometry, in.time_ns);
+  }
   return decision_;
 }
 
@@ -124,6 +130,7 @@ Trouble HealthMonitor::trouble(const HealthInput& in) noexcept {
     if (since < 0) since = in.time_ns;
     return seconds(in.time_ns - since) >= limit_s;
   };
+  if (in.tilt_rad > config_.max_tilt_rad - config_.tip_margin_rad) return Trouble::kTipOver;
   if (held_for(unsafe_since_ns_, in.plan == LocalPlanStatus::kNothingSafe, config_.nothing_safe_s)) {
     return Trouble::kNothingSafe;
   }

@@ -10,7 +10,11 @@
 //                  spinning in mud, a track against a rock); or, over the last
 //                  headway_window_s, it drove at least headway_min_m and ended up less than
 //                  headway_fraction of that from where it began (circling);
-//   no route     — the cost to go has had no way from the robot's place for no_route_s.
+//   no route     — the cost to go has had no way from the robot's place for no_route_s;
+//   tip over     — the robot leans within tip_margin_rad of the platform's max_tilt_rad,
+//                  which the simulator, like the robot, does not survive: the costmap let
+//                  it onto ground steeper than it looked (a rock under a wheel, a slope
+//                  seen from below), and it is to go back the way it came at once.
 // Each has its ladder (recovery_ladder.hpp). The behaviours, each with its own success
 // and failure and a time limit, driven by the local planner's primitives swept over the
 // latest costmap like every other motion (recovery_field.hpp):
@@ -29,10 +33,12 @@
 // half-turn, 24 backtracks each reset by the circle's travel). A safe stop — a ladder spent, or the task health at safe stop — is
 // for good: the robot is held where it is.
 //
-// Between plans the monitor also watches its inputs (watch()): the newest costmap's age
-// and the drives. Blind — no costmap for blind_s (every lidar silent) — or drives down —
-// not every drive in operation for drives_down_s after they first were — stops the robot
-// for good too. Shorter gaps are someone else's to ride out: the tracker stops on a plan
+// Between plans the monitor also watches its inputs (watch()): the newest costmap's age,
+// the drives and the odometry. Blind — no costmap for blind_s (every lidar silent) —,
+// drives down — not every drive in operation for drives_down_s after they first were — or
+// no odometry — no source the multiplexer (odometry_mux.hpp) finds clean for
+// odometry_lost_s after one first was: the pose is anybody's guess — stops the robot for
+// good too. Shorter gaps are someone else's to ride out: the tracker stops on a plan
 // older than its max_age_s, the CiA 402 master stops and re-enables the drives; the monitor
 // counts each episode.
 //
@@ -74,10 +80,15 @@ struct HealthMonitorConfig {
   Ladders ladders;
   double blind_s = 10.0;
   double drives_down_s = 10.0;
+  double odometry_lost_s = 10.0;
+  double max_tilt_rad = 0.44;    // the platform's
+  double tip_margin_rad = 0.087;
 };
 
 enum class NavMode : std::uint8_t { kNominal = 0, kRecovering = 1, kSafeStop = 2 };
-enum class StopReason : std::uint8_t { kNone = 0, kLadderSpent = 1, kTaskHealth = 2, kBlind = 3, kDrivesDown = 4 };
+enum class StopReason : std::uint8_t {
+  kNone = 0, kLadderSpent = 1, kTaskHealth = 2, kBlind = 3, kDrivesDown = 4, kNoOdometry = 5
+};
 const char* to_string(NavMode mode) noexcept;
 const char* to_string(StopReason reason) noexcept;
 
@@ -85,6 +96,7 @@ const char* to_string(StopReason reason) noexcept;
 struct HealthInput {
   std::int64_t time_ns = 0;
   Pose2D pose;                  // the pose estimate, odometry frame
+  double tilt_rad = 0;          // the robot's tilt from gravity, as its attitude estimate says
   LocalPlanStatus plan = LocalPlanStatus::kNoRoute;  // the latest plan's
   Twist2D commanded;            // what the robot is told to do now
   const Costmap* costmap = nullptr;  // the latest fused short-range costmap, if any
@@ -99,6 +111,7 @@ struct InputHealth {
   std::int64_t time_ns = 0;
   std::int64_t costmap_stamp_ns = -1;  // the newest short-range costmap's; -1: none yet
   bool drives_enabled = true;          // every drive in operation (always, without CAN drives)
+  bool odometry_clean = true;          // a pose, and a source that passes every check
 };
 
 // Plain data: the monitor's decision is recorded and replayed like any task's output.
@@ -116,6 +129,7 @@ struct HealthDecision {
   std::array<std::uint32_t, kRecoveries> started{};    // each behaviour, [recovery - 1]
   std::uint32_t blind = 0;        // episodes without a fresh costmap for longer than a scan period
   std::uint32_t drives_down = 0;  // episodes of a drive out of operation
+  std::uint32_t odometry_lost = 0;  // episodes without a clean odometry source
   std::uint32_t reserved2 = 0;
   RecoveryGoal goal;  // the moving behaviours' field
   std::int64_t since_ns = 0;  // when the behaviour started, or the safe stop
@@ -126,7 +140,7 @@ class HealthMonitor {
   explicit HealthMonitor(const HealthMonitorConfig& config);
 
   const HealthDecision& step(const HealthInput& in) noexcept;
-  // Between plans, at the monitor's rate: blind or drives down too long, a safe stop.
+  // Between plans, at the monitor's rate: blind, drives down or no odometry too long, a safe stop.
   const HealthDecision& watch(const InputHealth& in) noexcept;
   const HealthDecision& decision() const noexcept { return decision_; }
   const PoseTrail& trail() const noexcept { return trail_; }
@@ -186,8 +200,8 @@ class HealthMonitor {
   Pose2D last_pose_;  // the previous step's
   // The inputs' watch: since when each has been missing (-1: it is not), and whether the
   // drives have ever been in operation.
-  std::int64_t blind_since_ns_ = -1, drives_down_since_ns_ = -1;
-  bool drives_seen_ = false;
+  std::int64_t blind_since_ns_ = -1, drives_down_since_ns_ = -1, odometry_lost_since_ns_ = -1;
+  bool drives_seen_ = false, odometry_seen_ = false;
   void stop(StopReason reason, std::int64_t time_ns) noexcept;
 };
 

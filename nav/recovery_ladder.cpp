@@ -8,7 +8,7 @@ namespace {
 
 constexpr std::array<const char*, kRecoveries + 1> kRecoveryNames = {"none", "clear_maps", "backtrack",
                                                                      "max_clearance", "wall_follow"};
-constexpr std::array<const char*, kTroubles + 1> kTroubleNames = {"none", "nothing_safe", "no_progress", "no_route"};
+constexpr std::array<const char*, kTroubles + 1> kTroubleNames = {"none", "nothing_safe", "no_progress", "no_route", "tip_over"};
 
 template <class Enum, std::size_t N>
 bool named(const std::array<const char*, N>& names, std::string_view name, Enum& out) noexcept {

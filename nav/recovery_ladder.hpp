@@ -15,8 +15,8 @@ enum class Recovery : std::uint8_t { kNone = 0, kClearMaps, kBacktrack, kMaxClea
 inline constexpr std::size_t kRecoveries = 4;
 
 // What the health monitor calls trouble.
-enum class Trouble : std::uint8_t { kNone = 0, kNothingSafe, kNoProgress, kNoRoute };
-inline constexpr std::size_t kTroubles = 3;
+enum class Trouble : std::uint8_t { kNone = 0, kNothingSafe, kNoProgress, kNoRoute, kTipOver };
+inline constexpr std::size_t kTroubles = 4;
 
 const char* to_string(Recovery recovery) noexcept;
 const char* to_string(Trouble trouble) noexcept;

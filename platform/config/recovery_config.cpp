@@ -15,7 +15,7 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
                 "headway_window_s", "headway_min_m", "headway_fraction",
                 "reset_after_m", "trail_spacing_m", "trail_poses", "clear_rebuild_s", "backtrack_m", "arrive_m",
                 "clearance_drive_m", "clearance_sector_deg", "wall_follow_m", "wall_distance_m", "time_limit_s",
-                "ladder", "blind_s", "drives_down_s"});
+                "ladder", "blind_s", "drives_down_s", "odometry_lost_s", "tip_margin_deg"});
   nav::HealthMonitorConfig c;
   c.nothing_safe_s = r.required_in_range<double>(n, "nothing_safe_s", s, 0.1, 60.0);
   c.no_route_s = r.required_in_range<double>(n, "no_route_s", s, 0.1, 60.0);
@@ -38,6 +38,9 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
   c.underneath_m = 0.5 * robot.width_m;
   c.blind_s = r.required_in_range<double>(n, "blind_s", s, 0.1, 600.0);
   c.drives_down_s = r.required_in_range<double>(n, "drives_down_s", s, 0.1, 600.0);
+  c.odometry_lost_s = r.required_in_range<double>(n, "odometry_lost_s", s, 0.1, 600.0);
+  c.max_tilt_rad = robot.max_tilt_rad;
+  c.tip_margin_rad = r.required_in_range<double>(n, "tip_margin_deg", s, 0.0, 45.0) * std::numbers::pi / 180;
 
   const std::string ls = s + ".time_limit_s";
   const YAML::Node limits = r.map(n, "time_limit_s", s);
@@ -49,7 +52,7 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
 
   const std::string ladder_path = s + ".ladder";
   const YAML::Node ladders = r.map(n, "ladder", s);
-  r.allow_only(ladders, ladder_path, {"nothing_safe", "no_progress", "no_route"});
+  r.allow_only(ladders, ladder_path, {"nothing_safe", "no_progress", "no_route", "tip_over"});
   for (std::size_t t = 1; t <= nav::kTroubles; ++t) {
     const char* trouble = nav::to_string(static_cast<nav::Trouble>(t));
     const std::string path = ladder_path + "." + trouble;

@@ -1,17 +1,24 @@
 #include "platform/sim/health_monitor_task.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace talus::platform::sim {
 
 HealthMonitorTask::HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config,
                                      ShortRangeTask& short_range, MidRangeTask& mid_range, LongRangeTask& long_range,
                                      LocalPlannerTask& local_planner,
-                                     const rt::RecordedChannel<rt::HealthReport>& task_health, bool plans_drive)
+                                     const rt::RecordedChannel<rt::HealthReport>& task_health,
+                                     const rt::RecordedChannel<PoseEstimate>& pose,
+                                     const rt::RecordedChannel<OdometryHealth>& odometry, bool plans_drive)
     : monitor_(config),
       short_range_(short_range),
       mid_range_(mid_range),
       long_range_(long_range),
       local_planner_(local_planner),
       task_health_(task_health),
+      pose_(pose),
+      odometry_(odometry),
       plans_drive_(plans_drive),
       output_(journal, "health_decision", kName) {
   local_planner_.attach(monitor_.decision());
@@ -35,6 +42,8 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
     in.cells_per_side = layer.cells_per_side();
     in.resolution_m = layer.config().settling.resolution_m;
     in.route_done = plan.waypoints > 0 && plan.waypoint == plan.waypoints;
+    PoseEstimate pose{};
+    if (pose_.read(context, pose)) in.tilt_rad = std::acos(std::cos(pose.roll_rad) * std::cos(pose.pitch_rad));
     in.tasks_at_safe_stop = task_health_.read(context, health) &&
                             health.level >= static_cast<std::uint32_t>(rt::HealthLevel::kSafeStop);
     const std::uint32_t generation = monitor_.decision().clear_generation;
@@ -51,6 +60,11 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
     inputs.costmap_stamp_ns = layer.size() > 0 ? layer.fused().pose.stamp_ns : -1;
     CanControlState drives{};
     if (drives_ != nullptr && drives_->read(context, drives)) inputs.drives_enabled = drives.enabled != 0;
+    OdometryHealth odometry{};
+    if (odometry_.read(context, odometry)) {
+      inputs.odometry_clean = odometry.has_pose != 0 && std::any_of(std::begin(odometry.flags), std::end(odometry.flags),
+                                                                     [](std::uint16_t flags) { return flags == 0; });
+    }
     monitor_.watch(inputs);
   }
   output_.publish(context, monitor_.decision());

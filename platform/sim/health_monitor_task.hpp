@@ -6,12 +6,14 @@
 // the maps it does itself — every layer and the planner's memory are stepped by its own
 // thread (SimApp checks), so between their steps nothing else touches them. Under the
 // scripted drive nothing the planners decide moves the robot: the monitor judges nothing
-// and recovers nothing. Every step it also watches its inputs: the newest costmap's age and,
-// with CAN drives, whether every drive is in operation (use_drive_state).
+// and recovers nothing. Every step it also watches its inputs: the newest costmap's age,
+// the odometry's health and, with CAN drives, whether every drive is in operation
+// (use_drive_state). The robot's tilt for the tip-over margin is the pose estimate's.
 #include "nav/health_monitor.hpp"
 #include "platform/control/can_control_state.hpp"
 #include "platform/sim/long_range_task.hpp"
 #include "platform/sim/mid_range_task.hpp"
+#include "platform/sim/navigation_tasks.hpp"
 #include "platform/sim/planning_tasks.hpp"
 #include "platform/sim/short_range_task.hpp"
 #include "rt/health_task.hpp"
@@ -26,7 +28,9 @@ class HealthMonitorTask final : public rt::Task {
 
   HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config, ShortRangeTask& short_range,
                     MidRangeTask& mid_range, LongRangeTask& long_range, LocalPlannerTask& local_planner,
-                    const rt::RecordedChannel<rt::HealthReport>& task_health, bool plans_drive);
+                    const rt::RecordedChannel<rt::HealthReport>& task_health,
+                    const rt::RecordedChannel<PoseEstimate>& pose, const rt::RecordedChannel<OdometryHealth>& odometry,
+                    bool plans_drive);
   void step(const rt::TaskContext& context) override;
   void use_drive_state(const rt::RecordedChannel<CanControlState>& drives) noexcept { drives_ = &drives; }
 
@@ -40,6 +44,8 @@ class HealthMonitorTask final : public rt::Task {
   LongRangeTask& long_range_;
   LocalPlannerTask& local_planner_;
   const rt::RecordedChannel<rt::HealthReport>& task_health_;
+  const rt::RecordedChannel<PoseEstimate>& pose_;
+  const rt::RecordedChannel<OdometryHealth>& odometry_;
   const rt::RecordedChannel<CanControlState>* drives_ = nullptr;
   bool plans_drive_;
   std::uint64_t judged_sequence_ = 0;  // the first plan's costmap not yet judged

@@ -94,7 +94,7 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
     static constexpr drivers::OdometrySource kDatagramSource[nav::kOdometrySources] = {
         drivers::OdometrySource::kWheel, drivers::OdometrySource::kLio, drivers::OdometrySource::kVio};
     const nav::OdometrySample& p = mux_.pose();
-    estimate = {p.x_m, p.y_m, p.z_m, p.yaw_rad, p.stamp_ns,
+    estimate = {p.x_m, p.y_m, p.z_m, p.yaw_rad, p.roll_rad, p.pitch_rad, p.stamp_ns,
                 static_cast<std::uint32_t>(kDatagramSource[static_cast<std::size_t>(mux_.followed())]), 0};
   }
   output_.publish(context, estimate);

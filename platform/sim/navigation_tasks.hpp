@@ -26,6 +26,7 @@ namespace talus::platform::sim {
 
 struct PoseEstimate {
   double x_m, y_m, z_m, yaw_rad;
+  double roll_rad, pitch_rad;  // the attitude: the IMU's, as the followed source carries it
   std::int64_t stamp_ns;
   std::uint32_t source;  // drivers::OdometrySource of the pose, 0 before the first
   std::uint32_t reserved;

@@ -222,6 +222,7 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
   }
   pose_ = settled.pose;
   pose_.z_m -= sink_m_;
+  max_tilt_rad_ = std::max(max_tilt_rad_, settled.tilt_rad);
   if (settled.tilt_rad > robot_.max_tilt_rad) {
     char text[96];
     std::snprintf(text, sizeof text, "tilt %.1f deg over the %.1f deg limit", settled.tilt_rad * 180.0 / std::numbers::pi,

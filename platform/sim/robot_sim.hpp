@@ -55,6 +55,7 @@ class RobotSim {
   double time_s() const noexcept { return time_s_; }
   double distance_m() const noexcept { return distance_m_; }
   double max_speed_reached_mps() const noexcept { return max_speed_mps_; }
+  double max_tilt_reached_rad() const noexcept { return max_tilt_rad_; }
   bool disabled() const noexcept { return !failures_.empty(); }
   const std::vector<Failure>& failures() const noexcept { return failures_; }
 
@@ -86,7 +87,7 @@ class RobotSim {
   TruePose pose_;
   double speed_mps_ = 0, lateral_mps_ = 0, yaw_rate_radps_ = 0;
   double wheel_speed_mps_ = 0, wheel_yaw_rate_radps_ = 0;
-  double time_s_ = 0, distance_m_ = 0, max_speed_mps_ = 0;
+  double time_s_ = 0, distance_m_ = 0, max_speed_mps_ = 0, max_tilt_rad_ = 0;
   double sink_m_ = 0;
   // Progress watch for stuck detection.
   double watch_start_s_ = 0, watch_x_m_ = 0, watch_y_m_ = 0, commanded_s_ = 0;

@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "platform/config/navigation_config.hpp"
 #include "platform/config/planning_config.hpp"
@@ -160,13 +161,16 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
-                                                        health_->report(), !scripted_);
+                                                        health_->report(), odometry_->output(), odometry_->health(),
+                                                        !scripted_);
   if (robot_.can) health_monitor_->use_drive_state(can_control_->output());
 
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
-  odometry_->output().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"drive", "mid_range_planner"}));
-  odometry_->health().let().reserve(rt::let_depth(schedule_, "odometry_ingest", {"mid_range_planner"}));
+  odometry_->output().let().reserve(
+      rt::let_depth(schedule_, "odometry_ingest", {"drive", "mid_range_planner", HealthMonitorTask::kName}));
+  odometry_->health().let().reserve(
+      rt::let_depth(schedule_, "odometry_ingest", {"mid_range_planner", HealthMonitorTask::kName}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));
   can_control_->output().let().reserve(rt::let_depth(schedule_, "can_control", {"odometry_ingest", HealthMonitorTask::kName}));
   local_planner_->output().let().reserve(rt::let_depth(schedule_, "local_planner", {"drive"}));
@@ -260,7 +264,7 @@ std::string SimApp::summary_fields() const {
   char buffer[1024];
   std::snprintf(buffer, sizeof buffer,
                 ",\n  \"goal_reached\": %s,\n  \"goals_reached\": %zu,\n  \"goals\": %zu,\n  \"distance_m\": %.3f,"
-                "\n  \"avg_speed_mps\": %.3f,\n  \"max_speed_mps\": %.3f,\n  \"recoveries\": %" PRIu32 ","
+                "\n  \"avg_speed_mps\": %.3f,\n  \"max_speed_mps\": %.3f,\n  \"max_tilt_deg\": %.2f,\n  \"recoveries\": %" PRIu32 ","
                 "\n  \"recoveries_per_km\": %.3f,\n  \"critical_failures\": %zu,\n  \"critical_failures_per_km\": %.3f,"
                 "\n  \"lidar_scans\": %" PRIu64 ",\n  \"lidar_malformed_packets\": %" PRIu64
                 ",\n  \"odometry_malformed_datagrams\": %" PRIu64 ",\n  \"device_queue_drops\": %" PRIu64
@@ -268,7 +272,8 @@ std::string SimApp::summary_fields() const {
                 platform_->goals_reached() == world_info_.goals.size() ? "true" : "false", platform_->goals_reached(),
                 world_info_.goals.size(), robot.distance_m(),
                 platform_->moving_time_s() > 0 ? robot.distance_m() / platform_->moving_time_s() : 0.0,
-                robot.max_speed_reached_mps(), recoveries, km > 0 ? recoveries / km : 0.0, failures,
+                robot.max_speed_reached_mps(), robot.max_tilt_reached_rad() * 180.0 / std::numbers::pi, recoveries,
+                km > 0 ? recoveries / km : 0.0, failures,
                 km > 0 ? static_cast<double>(failures) / km : 0.0, lidar_scans, lidar_malformed, odometry_->malformed(), platform_->dropped_packets(),
                 platform_->dust_returns(), lidar_dim);
   text += buffer;
@@ -343,8 +348,9 @@ std::string SimApp::summary_fields() const {
   std::snprintf(buffer, sizeof buffer,
                 "},\n  \"recoveries_succeeded\": %" PRIu32 ",\n  \"recoveries_failed\": %" PRIu32
                 ",\n  \"blind_episodes\": %" PRIu32 ",\n  \"drives_down_episodes\": %" PRIu32
+                ",\n  \"odometry_lost_episodes\": %" PRIu32
                 ",\n  \"safe_stop\": %s,\n  \"safe_stop_reason\": %s,\n  \"safe_stop_time_s\": %.2f",
-                health.succeeded, health.failed, health.blind, health.drives_down,
+                health.succeeded, health.failed, health.blind, health.drives_down, health.odometry_lost,
                 health.mode == nav::NavMode::kSafeStop ? "true" : "false",
                 json_string(nav::to_string(health.stop)).c_str(),
                 health.mode == nav::NavMode::kSafeStop ? static_cast<double>(health.since_ns) * 1e-9 : 0.0);

@@ -200,7 +200,7 @@ TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {
   const std::string s = run_with("mud", "{at_s: 10, fault: mud, radius_m: 3, slip: 0.8, sink_mps: 0.03}");
   expect_whole_and_safe(s);
   EXPECT_TRUE(has(s, "\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]")) << s;
-  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0}")) << s;
+  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 0}")) << s;
   EXPECT_TRUE(has(s, "\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 1}"))
       << s;
   EXPECT_EQ(summary_number(s, "recoveries_failed"), 4.0) << s;

@@ -19,6 +19,7 @@ HealthMonitorConfig config() {
   HealthMonitorConfig c;  // its defaults: 1.5 s nothing safe, 3 s / 25 % progress window, 2 m backtrack
   c.ladders[static_cast<std::size_t>(Trouble::kNothingSafe) - 1] = {{Recovery::kClearMaps, 1}, {Recovery::kMaxClearance, 1}};
   c.ladders[static_cast<std::size_t>(Trouble::kNoProgress) - 1] = {{Recovery::kBacktrack, 1}};
+  c.ladders[static_cast<std::size_t>(Trouble::kTipOver) - 1] = {{Recovery::kBacktrack, 1}};
   return c;
 }
 
@@ -211,6 +212,52 @@ TEST(HealthMonitor, DrivesDownTooLongStopsTheRobotSafelyAndNoTroubleIsJudgedMean
   EXPECT_EQ(d.drives_down, 1u);
   EXPECT_EQ(d.recoveries, 0u);
   EXPECT_EQ(d.troubles[static_cast<std::size_t>(Trouble::kNoProgress) - 1], 0u);
+}
+
+TEST(HealthMonitor, LeaningWithinTheMarginOfTheTiltLimitBacksTheRobotDownAtOnce) {
+  MadeUpRun run;  // the default limit 0.44 rad less the 0.087 rad margin: 0.353 rad
+  double x = 0;
+  // Up a ramp steepening by 0.01 rad a step: 0.35 rad is within the limit, 0.36 is not.
+  for (int i = 1; i <= 35; ++i) {
+    run.in.tilt_rad = 0.01 * i;
+    EXPECT_EQ(run.step(x += 0.05).mode, NavMode::kNominal) << i;
+  }
+  run.in.tilt_rad = 0.36;
+  const HealthDecision& d = run.step(x += 0.05);
+  EXPECT_EQ(d.mode, NavMode::kRecovering);
+  EXPECT_EQ(d.trouble, Trouble::kTipOver);
+  EXPECT_EQ(d.behaviour, Recovery::kBacktrack);
+  EXPECT_NEAR(d.goal.x_m, 0.05, 1e-9);  // 2 m back down the trail it came up by
+  EXPECT_EQ(d.troubles[static_cast<std::size_t>(Trouble::kTipOver) - 1], 1u);
+  // Back down; once there, up again, and leaning again where it leant before: a ladder of
+  // one backtrack is spent, and the robot stops rather than tip.
+  run.in.tilt_rad = 0.0;
+  EXPECT_EQ(run.step(0.1, LocalPlanStatus::kMoving, -0.3).mode, NavMode::kNominal);
+  run.in.tilt_rad = 0.36;
+  EXPECT_EQ(run.step(0.15).mode, NavMode::kSafeStop);
+  EXPECT_EQ(d.stop, StopReason::kLadderSpent);
+}
+
+TEST(HealthMonitor, NoCleanOdometryTooLongStopsTheRobotSafelyAndShorterIsAnEpisode) {
+  HealthMonitor monitor{config()};
+  const auto watch = [&](double t_s, bool clean) {
+    InputHealth in;
+    in.time_ns = static_cast<std::int64_t>(std::llround(t_s * 1e9));
+    in.odometry_clean = clean;
+    return monitor.watch(in);
+  };
+  EXPECT_EQ(watch(0.1, false).odometry_lost, 0u);  // no source clean yet: start-up, not a loss
+  watch(0.2, true);
+  EXPECT_EQ(watch(1.0, false).odometry_lost, 1u);
+  EXPECT_EQ(watch(2.0, true).mode, NavMode::kNominal);
+  // None clean from 3 s on: odometry_lost_s (10 s) later, the safe stop.
+  EXPECT_EQ(watch(3.0, false).mode, NavMode::kNominal);
+  EXPECT_EQ(watch(12.9, false).mode, NavMode::kNominal);
+  const HealthDecision& d = watch(13.0, false);
+  EXPECT_EQ(d.mode, NavMode::kSafeStop);
+  EXPECT_EQ(d.stop, StopReason::kNoOdometry);
+  EXPECT_EQ(d.since_ns, 13'000'000'000);
+  EXPECT_EQ(d.odometry_lost, 2u);
 }
 
 TEST(HealthMonitor, GettingAwayFromTheTroubleResetsTheLadder) {

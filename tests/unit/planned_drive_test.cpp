@@ -89,7 +89,7 @@ TEST(PlannedDrive, BoxedInTheHuskyClimbsTheNoRouteLadderAndStopsSafely) {
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_EQ(summary_number(summary, "goals_reached"), 0.0) << summary;
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 3}"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 3, \"tip_over\": 0}"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 1, \"backtrack\": 0, \"max_clearance\": 0, \"wall_follow\": 2}"),
             std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "recoveries"), 3.0) << summary;
@@ -115,11 +115,32 @@ TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
   EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
   EXPECT_NE(summary.find("\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "slip_marks"), 56.0) << summary;
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0}"), std::string::npos)
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 0}"), std::string::npos)
       << summary;
   EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 0}"),
             std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 2.0) << summary;
+  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
+}
+
+// Up a ramp within the Husky's tilt limit but within the monitor's margin of it. Each time
+// it leans more than 20 degrees it backs down the trail it came by; the third time there
+// (the tip-over ladder is two backtracks) it stops safely rather than try again. The
+// simulator's tilt peaks at 24.65 degrees, at the ramp's foot, a plan before the monitor
+// sees it (24.26 without the margin, tip_margin_deg 0, where the Husky pokes at the ramp
+// until the time limit): the margin ends the attempts; it cannot take back the first lean.
+TEST(PlannedDrive, LeaningWithinItsTiltMarginTheHuskyBacksDownAndStopsSafely) {
+  const std::string dir = fresh_dir("planned-lean-ramp");
+  ASSERT_EQ(record_sim(dir, test_world("lean_ramp"), "husky", 0, std::nullopt, true, "", "planned"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+  EXPECT_LT(summary_number(summary, "max_tilt_deg"), 25.0) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 3}"),
+            std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 3, \"max_clearance\": 0, \"wall_follow\": 0}"),
+            std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 66.7) << summary;
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
@@ -130,7 +151,7 @@ TEST(PlannedDrive, UnderTheScriptedDriveTheMonitorRecoversNothing) {
   ASSERT_EQ(record_sim(dir, test_world("boxed_in"), "husky", 0, std::nullopt, true, "", "scripted"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 1.0) << summary;  // the pen's wall
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 0}"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 0, \"no_route\": 0, \"tip_over\": 0}"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "recoveries"), 0.0) << summary;
   EXPECT_NE(summary.find("\"safe_stop\": false"), std::string::npos) << summary;
 }
