@@ -110,7 +110,8 @@ recovery:                    # the health monitor's policy (nav/health_monitor.h
   progress_fraction: 0.25    #   this share of it (the simulator calls 10 % over 5 s stuck) ...
   headway_window_s: 30.0     # ... or over this window it drove at least
   headway_min_m: 10.0        #   this far and ended up less than
-  headway_fraction: 0.2      #   this share of it from where it began: circling
+  headway_fraction: 0.2      #   this share of it from where it began: circling ...
+  headway_least_m: 1.0       #   or less than this however little it drove: standing still
   reset_after_m: 5.0         # this far from the last trouble's place, in nominal driving, resets the ladders
   trail_spacing_m: 0.25      # the trail the robot came by: a pose this far apart ...
   trail_poses: 400           # ... this many (100 m)

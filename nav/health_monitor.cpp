@@ -145,7 +145,8 @@ Trouble HealthMonitor::trouble(const HealthInput& in) noexcept {
   }
   if (const auto* oldest = headway_.add(in.time_ns, driven_m_, in.pose, config_.headway_window_s)) {
     const double driven = driven_m_ - oldest->distance_m;
-    if (driven >= config_.headway_min_m && away_from(oldest->pose) < config_.headway_fraction * driven) {
+    const double away = away_from(oldest->pose);
+    if ((driven >= config_.headway_min_m && away < config_.headway_fraction * driven) || away < config_.headway_least_m) {
       return Trouble::kNoProgress;
     }
   }

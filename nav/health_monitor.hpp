@@ -9,7 +9,10 @@
 //                  min_commanded_m and moved less than progress_fraction of it (a wheel
 //                  spinning in mud, a track against a rock); or, over the last
 //                  headway_window_s, it drove at least headway_min_m and ended up less than
-//                  headway_fraction of that from where it began (circling);
+//                  headway_fraction of that from where it began (circling), or ended up
+//                  less than headway_least_m from there however little it drove (standing
+//                  or turning on the spot with a route still to drive: the Husky held at
+//                  the mine's crest for 24 minutes, told to move too little for a trouble);
 //   no route     — the cost to go has had no way from the robot's place for no_route_s;
 //   tip over     — the robot leans within tip_margin_rad of the platform's max_tilt_rad,
 //                  which the simulator, like the robot, does not survive: the costmap let
@@ -65,6 +68,7 @@ struct HealthMonitorConfig {
   double headway_window_s = 30.0;
   double headway_min_m = 10.0;
   double headway_fraction = 0.2;
+  double headway_least_m = 1.0;
   double reset_after_m = 5.0;
   double trail_spacing_m = 0.25;
   std::size_t trail_poses = 400;

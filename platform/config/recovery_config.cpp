@@ -12,7 +12,7 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
   const YAML::Node n = r.map(r.root(), s, "");
   r.allow_only(n, s,
                {"nothing_safe_s", "no_route_s", "progress_window_s", "progress_fraction", "min_commanded_m",
-                "headway_window_s", "headway_min_m", "headway_fraction",
+                "headway_window_s", "headway_min_m", "headway_fraction", "headway_least_m",
                 "reset_after_m", "trail_spacing_m", "trail_poses", "clear_rebuild_s", "backtrack_m", "arrive_m",
                 "clearance_drive_m", "clearance_sector_deg", "wall_follow_m", "wall_distance_m", "time_limit_s",
                 "ladder", "blind_s", "drives_down_s", "odometry_lost_s", "tip_margin_deg"});
@@ -25,6 +25,7 @@ nav::HealthMonitorConfig parse_recovery_config(const std::string& text, const st
   c.headway_window_s = r.required_in_range<double>(n, "headway_window_s", s, 1.0, 600.0);
   c.headway_min_m = r.required_in_range<double>(n, "headway_min_m", s, 0.1, 1000.0);
   c.headway_fraction = r.required_in_range<double>(n, "headway_fraction", s, 0.0, 1.0);
+  c.headway_least_m = r.required_in_range<double>(n, "headway_least_m", s, 0.0, 1000.0);
   c.reset_after_m = r.required_in_range<double>(n, "reset_after_m", s, 0.0, 1000.0);
   c.trail_spacing_m = r.required_in_range<double>(n, "trail_spacing_m", s, 0.01, 10.0);
   c.trail_poses = r.required_in_range<std::uint32_t>(n, "trail_poses", s, 2, 100'000);

@@ -163,6 +163,19 @@ TEST(HealthMonitor, CirclingIsNoProgressToo) {
   EXPECT_EQ(run.monitor.decision().behaviour, Recovery::kBacktrack);
 }
 
+// Told to turn on the spot, or nothing at all, with the route still to drive: too little
+// commanded for the progress window, nothing driven for the circling one. Over 30 s it
+// ended up less than headway_least_m (1 m) from where it began: no progress.
+TEST(HealthMonitor, StandingStillWithARouteToDriveIsNoProgressToo) {
+  MadeUpRun run;
+  for (int i = 1; i <= 20; ++i) run.step(0.05 * i);
+  int steps = 0;
+  while (run.step(1.0, LocalPlanStatus::kMoving, 0.0).mode == NavMode::kNominal && steps < 1000) ++steps;
+  EXPECT_EQ(steps, 280);  // the window's first sample, at the first step, 30 s old then
+  EXPECT_EQ(run.monitor.decision().trouble, Trouble::kNoProgress);
+  EXPECT_EQ(run.monitor.decision().behaviour, Recovery::kBacktrack);
+}
+
 TEST(HealthMonitor, BlindTooLongStopsTheRobotSafelyAndShorterIsAnEpisode) {
   HealthMonitor monitor{config()};
   const auto watch = [&](double t_s, double costmap_s) {
