@@ -1,10 +1,9 @@
 #pragma once
 // The drives' end of the simulated CAN bus as a `can_drop` fault leaves it
 // (platform/sim/fault_script.hpp): each frame the drives send or would receive is lost with
-// the set probability, for every receiver at once, as a frame the bus's noise destroyed
-// past its retransmissions would be. The sender is not told (its controller saw the frame
-// leave), and the master learns of it only by what stops arriving: feedback, heartbeats,
-// SDO answers. Losses are drawn from the run's seed, so a run loses the same frames each
+// the set probability, for every receiver at once, as if noise had destroyed it past every
+// retransmission. The sender is not told (its controller saw the frame leave); the master
+// learns of it only by what stops arriving: feedback, heartbeats, SDO answers. Losses are drawn from the run's seed, so a run loses the same frames each
 // time. Single-threaded: the simulator's physics step is its only user.
 #include <cstdint>
 
