@@ -11,8 +11,9 @@
 //                  headway_window_s, it drove at least headway_min_m and ended up less than
 //                  headway_fraction of that from where it began (circling), or ended up
 //                  less than headway_least_m from there however little it drove (standing
-//                  or turning on the spot with a route still to drive: the Husky held at
-//                  the mine's crest for 24 minutes, told to move too little for a trouble);
+//                  or turning on the spot with a route still to drive: with faults
+//                  injected, the Husky held at the mine's crest for 24 minutes, told to
+//                  move too little for a trouble);
 //   no route     — the cost to go has had no way from the robot's place for no_route_s;
 //   tip over     — the robot leans within tip_margin_rad of the platform's max_tilt_rad,
 //                  which the simulator, like the robot, does not survive: the costmap let
@@ -33,15 +34,16 @@
 // straight on up the same trouble's ladder. Every ladder starts again once the robot,
 // driving nominally, is reset_after_m from where the last trouble arose: progress, which
 // circling on the spot of its trouble is not (the Husky circled so at the mine's first
-// half-turn, 24 backtracks each reset by the circle's travel). A safe stop — a ladder spent, or the task health at safe stop — is
-// for good: the robot is held where it is.
+// half-turn, 24 backtracks each reset by the circle's travel). A safe stop — a ladder
+// spent, or the task health at safe stop — is for good: the robot is held where it is.
 //
 // Between plans the monitor also watches its inputs (watch()): the newest costmap's age,
-// the drives and the odometry. Blind — no costmap for blind_s (every lidar silent) —,
-// drives down — not every drive in operation for drives_down_s after they first were — or
-// no odometry — no source the multiplexer (odometry_mux.hpp) finds clean for
-// odometry_lost_s after one first was: the pose is anybody's guess — stops the robot for
-// good too. Shorter gaps are someone else's to ride out: the tracker stops on a plan
+// the drives and the odometry. Each of these stops the robot for good too:
+//   blind       — no costmap for blind_s (every lidar silent);
+//   drives down — not every drive in operation for drives_down_s after they first were;
+//   no odometry — no source the multiplexer (odometry_mux.hpp) finds clean for
+//                 odometry_lost_s after one first was: the pose is anybody's guess.
+// Shorter gaps are someone else's to ride out: the tracker stops on a plan
 // older than its max_age_s, the CiA 402 master stops and re-enables the drives; the monitor
 // counts each episode.
 //

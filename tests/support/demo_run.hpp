@@ -1,11 +1,14 @@
 #pragma once
 // Records demo runs for tests through the same path `talus demo` takes.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include "platform/cli/sessions.hpp"
 
@@ -18,12 +21,43 @@ inline std::string read_text(const std::string& path) {
   return s.str();
 }
 
+// The directories fresh_dir() made, removed at exit once every test of the process has
+// passed (ctest runs each test in a process of its own); a failed test's are kept to look
+// at. A mission's recording is hundreds of megabytes: a suite left gigabytes behind.
+class FreshDirs {
+ public:
+  static FreshDirs& made() {
+    static FreshDirs dirs;
+    return dirs;
+  }
+  void add(const std::string& dir) { dirs_.push_back(dir); }
+  ~FreshDirs() {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    for (const std::string& dir : dirs_) {
+      std::error_code ignored;
+      std::filesystem::remove_all(dir, ignored);
+      // And the files named after it beside it (a fault file, a world).
+      const std::filesystem::path path(dir);
+      for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ignored)) {
+        if (entry.path().filename().string().rfind(path.filename().string(), 0) == 0) {
+          std::filesystem::remove_all(entry.path(), ignored);
+        }
+      }
+    }
+  }
+
+ private:
+  FreshDirs() = default;
+  std::vector<std::string> dirs_;
+};
+
 // A new empty directory under the system's temporary one, private to this process (two
 // checkouts testing at once must not share it).
 inline std::string fresh_dir(const std::string& name) {
   const std::string dir = (std::filesystem::temp_directory_path() /
                            ("talus-test-" + std::to_string(::getpid()) + "-" + name)).string();
   std::filesystem::remove_all(dir);
+  FreshDirs::made().add(dir);
   return dir;
 }
 

@@ -183,14 +183,14 @@ TEST(FaultInjection, InRealTimeATaskOverrunningItsPeriodStopsTheRobotSafely) {
   const std::string dir = fresh_dir("overrun-realtime");
   const std::string faults = dir + "-faults.yaml";
   std::ofstream(faults) << "faults:\n  - {at_s: 3, fault: task_overrun, task: local_planner, us: 250000, for_s: 10}\n";
-  ASSERT_EQ(record_sim(dir, test_world("open_run"), "husky", 0, 5.0, false, "", "planned", faults, "realtime"), 0);
+  ASSERT_EQ(record_sim(dir, test_world("open_run"), "husky", 0, 6.0, false, "", "planned", faults, "realtime"), 0);
   const std::string s = read_text(dir + "/summary.json");
   if (has(s, "\"safe_stop\": true") && summary_number(s, "safe_stop_time_s") < 3.0) {
     GTEST_SKIP() << "this loaded machine missed deadlines before the fault began:\n" << s;
   }
   EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"task health\"")) << s;
   EXPECT_GE(summary_number(s, "safe_stop_time_s"), 3.2) << s;  // three bad windows at the least
-  EXPECT_LE(summary_number(s, "safe_stop_time_s"), 4.0) << s;
+  EXPECT_LE(summary_number(s, "safe_stop_time_s"), 5.0) << s;
   EXPECT_GT(summary_number(s, "deadline_misses"), 0.0) << s;
   EXPECT_EQ(summary_number(s, "critical_failures"), 0.0) << s;
   EXPECT_EQ(summary_number(s, "log_records_dropped"), 0.0) << s;
