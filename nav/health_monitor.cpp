@@ -118,7 +118,6 @@ const HealthDecision& HealthMonitor::watch(const InputHealth& in) noexcept {
                   decision_.odometry_lost)) {
     stop(StopReason::kNoOdometry, in.time_ns);
   }
-  decision_.waiting = odometry_lost_since_ns_ >= 0 && decision_.mode != NavMode::kSafeStop;
   return decision_;
 }
 

@@ -41,10 +41,8 @@
 // the drives and the odometry. Each of these stops the robot for good too:
 //   blind       — no costmap for blind_s (every lidar silent);
 //   drives down — not every drive in operation for drives_down_s after they first were;
-//   no odometry — no source the multiplexer (odometry_mux.hpp) finds clean, or the
-//                 sources' motion disputed, for odometry_lost_s after one first was
-//                 clean: the pose is anybody's guess. Meanwhile the robot waits, held
-//                 still: driving on a pose in doubt moves what the layers remember with it.
+//   no odometry — no source the multiplexer (odometry_mux.hpp) finds clean for
+//                 odometry_lost_s after one first was: the pose is anybody's guess.
 // Shorter gaps are someone else's to ride out: the tracker stops on a plan
 // older than its max_age_s, the CiA 402 master stops and re-enables the drives; the monitor
 // counts each episode.
@@ -119,7 +117,7 @@ struct InputHealth {
   std::int64_t time_ns = 0;
   std::int64_t costmap_stamp_ns = -1;  // the newest short-range costmap's; -1: none yet
   bool drives_enabled = true;          // every drive in operation (always, without CAN drives)
-  bool odometry_clean = true;  // a pose, a source that passes every check, the motion undisputed
+  bool odometry_clean = true;          // a pose, and a source that passes every check
 };
 
 // Plain data: the monitor's decision is recorded and replayed like any task's output.
@@ -129,8 +127,7 @@ struct HealthDecision {
   Trouble trouble = Trouble::kNone;      // that it answers
   StopReason stop = StopReason::kNone;
   bool hold = false;  // the robot is to stand still: a safe stop, or the maps rebuilding
-  bool waiting = false;  // ... or, for now, no clean odometry
-  std::uint8_t reserved[2] = {};  // keeps the layout free of padding (digests hash every byte)
+  std::uint8_t reserved[3] = {};  // keeps the layout free of padding (digests hash every byte)
   std::uint32_t clear_generation = 0;  // bumped by each clear maps: the layers forget on a change
   std::uint32_t recoveries = 0;        // behaviours started, all told
   std::uint32_t succeeded = 0, failed = 0;

@@ -154,14 +154,6 @@ void OdometryMux::judge_consistency(std::int64_t now_ns) noexcept {
   std::array<bool, kOdometrySources> votes{};
   for (std::size_t i = 0; i < kOdometrySources; ++i) votes[i] = valid[i] && sources_[i].sample_flags == 0;
   std::array<std::uint16_t, kOdometrySources> judged{};
-  std::size_t voters = 0;
-  bool two_agree = false;
-  for (std::size_t i = 0; i < kOdometrySources; ++i) {
-    const std::size_t next = (i + 1) % kOdometrySources;
-    voters += votes[i];
-    two_agree = two_agree || (votes[i] && votes[next] && agree(motions[i], motions[next]));
-  }
-  disputed_ = voters >= 2 && !two_agree;
   for (std::size_t i = 0; i < kOdometrySources; ++i) {
     if (!valid[i]) continue;
     // i is the odd one out if it disagrees with each of the other two while they agree.

@@ -17,11 +17,7 @@
 //                 the other two's while those agree: a drift, or a frozen pose;
 //   wheel slip    the wheels' motion over that window longer than another source's by
 //                 slip_ratio of it: the wheels turned, the robot did not go (mud, sand).
-// Only a source whose latest sample passed its own checks judges another so. When two or
-// three such sources have a motion over the window and no two of them agree, the vote
-// cannot say which is wrong, only that one is: the motion is disputed (disputed()), and
-// whoever drives on the pose should not (the health monitor holds the robot; standing
-// still, the sources that are right come to agree again).
+// Only a source whose latest sample passed its own checks judges another so.
 // Motions over the window are compared in each source's own body frame, so their frames'
 // offsets do not matter. A flagged source is not followed; once clean it must stay clean
 // for recover_s before it is again. Of those that may be, the first in `preference`; when
@@ -113,7 +109,6 @@ class OdometryMux {
   OdometrySourceId followed() const noexcept { return followed_; }
   std::uint16_t flags(OdometrySourceId source) const noexcept { return sources_[index(source)].flags; }
   std::uint32_t switches() const noexcept { return switches_; }
-  bool disputed() const noexcept { return disputed_; }
   std::uint64_t dropped() const noexcept { return dropped_; }
   const OdometryMuxConfig& config() const noexcept { return config_; }
 
@@ -165,7 +160,6 @@ class OdometryMux {
   OdometrySample output_;
   std::uint32_t switches_ = 0;
   std::uint64_t dropped_ = 0;
-  bool disputed_ = false;
 };
 
 }  // namespace talus::nav

@@ -62,9 +62,8 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
     if (drives_ != nullptr && drives_->read(context, drives)) inputs.drives_enabled = drives.enabled != 0;
     OdometryHealth odometry{};
     if (odometry_.read(context, odometry)) {
-      inputs.odometry_clean = odometry.has_pose != 0 && odometry.disputed == 0 &&
-                              std::any_of(std::begin(odometry.flags), std::end(odometry.flags),
-                                          [](std::uint16_t flags) { return flags == 0; });
+      inputs.odometry_clean = odometry.has_pose != 0 && std::any_of(std::begin(odometry.flags), std::end(odometry.flags),
+                                                                     [](std::uint16_t flags) { return flags == 0; });
     }
     monitor_.watch(inputs);
   }

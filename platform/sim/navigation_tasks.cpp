@@ -102,7 +102,6 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
   for (std::size_t i = 0; i < nav::kOdometrySources; ++i) health.flags[i] = mux_.flags(static_cast<OdometrySourceId>(i));
   health.followed = static_cast<std::uint8_t>(mux_.followed());
   health.has_pose = mux_.has_pose() ? 1 : 0;
-  health.disputed = mux_.disputed() ? 1 : 0;
   health.switches = mux_.switches();
   health.dropped = static_cast<std::uint32_t>(mux_.dropped());
   health_.publish(context, health);

@@ -55,8 +55,6 @@ struct OdometryHealth {
   std::uint16_t flags[nav::kOdometrySources];  // nav::odometry_flag bits, by nav::OdometrySourceId
   std::uint8_t followed;                        // nav::OdometrySourceId
   std::uint8_t has_pose;
-  std::uint8_t disputed;                        // no two voting sources agree (nav::OdometryMux)
-  std::uint8_t reserved[3];
   std::uint32_t switches;
   std::uint32_t dropped;  // datagrams out of order
 };

@@ -56,7 +56,7 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
     const nav::HealthDecision& decision = decision_ != nullptr ? *decision_ : nominal;
     if (route_.done()) {
       state_.plan = {};
-    } else if (decision.hold || decision.waiting) {
+    } else if (decision.hold) {
       state_.plan = {};
       state_.plan.status = nav::LocalPlanStatus::kHeld;
       state_.plan.stamp_ns = costmap.pose.stamp_ns;

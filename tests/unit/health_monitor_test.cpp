@@ -262,9 +262,7 @@ TEST(HealthMonitor, NoCleanOdometryTooLongStopsTheRobotSafelyAndShorterIsAnEpiso
   EXPECT_EQ(watch(0.1, false).odometry_lost, 0u);  // no source clean yet: start-up, not a loss
   watch(0.2, true);
   EXPECT_EQ(watch(1.0, false).odometry_lost, 1u);
-  EXPECT_TRUE(monitor.decision().waiting);  // held still meanwhile
   EXPECT_EQ(watch(2.0, true).mode, NavMode::kNominal);
-  EXPECT_FALSE(monitor.decision().waiting);
   // None clean from 3 s on: odometry_lost_s (10 s) later, the safe stop.
   EXPECT_EQ(watch(3.0, false).mode, NavMode::kNominal);
   EXPECT_EQ(watch(12.9, false).mode, NavMode::kNominal);

@@ -159,27 +159,6 @@ TEST(OdometryMux, ADriftingSourceIsOutvotedByTheTwoThatAgree) {
   EXPECT_NEAR(b.mux.pose().x_m, 5.0, 1e-9);
 }
 
-// The wheels slip (they turn twice as far), so when the LIO drifts no two sources agree:
-// the vote cannot say which is wrong, only that the motion is disputed. It flags none and
-// stays with the LIO; once the drift stops leaving its window, two agree again.
-TEST(OdometryMux, WhenNoTwoSourcesAgreeTheMotionIsDisputed) {
-  Bench b;
-  b.speed_scale[0] = 2.0;
-  b.run_until(3000 * kMs);
-  EXPECT_FALSE(b.mux.disputed());  // the LIO and the VIO agree: the wheels are the odd one out
-  b.fault[1] = [](std::int64_t t, OdometrySample& s) {
-    if (t > 3000 * kMs && t <= 4000 * kMs) s.y_m += 0.5e-9 * static_cast<double>(t - 3000 * kMs);
-    if (t > 4000 * kMs) s.y_m += 0.5;  // stopped drifting, 0.5 m off
-    return true;
-  };
-  b.run_until(3800 * kMs);
-  EXPECT_TRUE(b.mux.disputed());
-  EXPECT_EQ(b.mux.flags(Id::kLio), 0);
-  EXPECT_EQ(b.mux.followed(), Id::kLio);
-  b.run_until(6000 * kMs);  // the drift 1.5 s behind: the LIO moves with the VIO again
-  EXPECT_FALSE(b.mux.disputed());
-}
-
 TEST(OdometryMux, AFrozenPoseIsOutvotedToo) {
   Bench b;
   b.fault[1] = [](std::int64_t t, OdometrySample& s) {
