@@ -205,7 +205,7 @@ class HealthMonitor {
   Pose2D trouble_at_;       // where the last trouble arose
   Pose2D last_pose_;  // the previous step's
   // The inputs' watch: since when each has been missing (-1: it is not), and whether the
-  // drives have ever been in operation.
+  // drives have ever been in operation and the odometry ever clean.
   std::int64_t blind_since_ns_ = -1, drives_down_since_ns_ = -1, odometry_lost_since_ns_ = -1;
   bool drives_seen_ = false, odometry_seen_ = false;
   void stop(StopReason reason, std::int64_t time_ns) noexcept;
