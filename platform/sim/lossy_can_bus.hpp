@@ -3,8 +3,9 @@
 // (platform/sim/fault_script.hpp): each frame the drives send or would receive is lost with
 // the set probability, for every receiver at once, as if noise had destroyed it past every
 // retransmission. The sender is not told (its controller saw the frame leave); the master
-// learns of it only by what stops arriving: feedback, heartbeats, SDO answers. Losses are drawn from the run's seed, so a run loses the same frames each
-// time. Single-threaded: the simulator's physics step is its only user.
+// learns of it only by what stops arriving: feedback, heartbeats, SDO answers. Losses are
+// drawn from the run's seed, so a run loses the same frames each time. Single-threaded:
+// the simulator's physics step is its only user.
 #include <cstdint>
 
 #include "drivers/can_bus.hpp"

@@ -33,17 +33,17 @@ class FreshDirs {
   void add(const std::string& dir) { dirs_.push_back(dir); }
   ~FreshDirs() {
     if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    // Each directory and the files named after it beside it (a fault file, a world):
+    // gathered first, removed after, so nothing is removed under the iteration.
+    std::error_code ignored;
+    std::vector<std::filesystem::path> doomed;
     for (const std::string& dir : dirs_) {
-      std::error_code ignored;
-      std::filesystem::remove_all(dir, ignored);
-      // And the files named after it beside it (a fault file, a world).
       const std::filesystem::path path(dir);
       for (const auto& entry : std::filesystem::directory_iterator(path.parent_path(), ignored)) {
-        if (entry.path().filename().string().rfind(path.filename().string(), 0) == 0) {
-          std::filesystem::remove_all(entry.path(), ignored);
-        }
+        if (entry.path().filename().string().rfind(path.filename().string(), 0) == 0) doomed.push_back(entry.path());
       }
     }
+    for (const auto& path : doomed) std::filesystem::remove_all(path, ignored);
   }
 
  private:
