@@ -29,6 +29,12 @@ TEST(TalusEvalTraversability, FindsTheWallAndEndsWithJson) {
   EXPECT_GT(summary_number(last, "obstacle_unknown"), 0.05);
   EXPECT_GT(summary_number(last, "boundary_cells"), 0.0);
   EXPECT_LT(summary_number(last, "false_positive_rate"), 0.05);
+  // The hazards the returns showed are all found; the negative cells it misses are the
+  // world's edge, which no return can show.
+  EXPECT_GT(summary_number(last, "obstacle_shown"), 0.0);
+  EXPECT_GT(summary_number(last, "negative_missed"), 0.0);
+  EXPECT_EQ(summary_number(last, "negative_shown_missed"), 0.0);
+  EXPECT_EQ(summary_number(last, "hazards_shown_recall"), 1.0);
   // The run is kept, with the picture of where it went wrong.
   EXPECT_TRUE(std::filesystem::exists(out + "/run.tlog"));
   EXPECT_GT(std::filesystem::file_size(out + "/errors.png"), 1000u);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "platform/sim/world/hazard_export.hpp"
 #include "platform/sim/world/hazard_map.hpp"
@@ -161,6 +162,39 @@ TEST(HazardExport, PgmAndCsv) {
   while (std::getline(csv, line)) ++rows, negative += line.ends_with(",negative");
   EXPECT_EQ(rows, 1200u);
   EXPECT_GT(negative, 50u);  // the hole (0.8 m^2) grown by half the footprint
+}
+
+TEST(ShownHazards, EveryCellShownIsTheTruthAndNoneShownIsSafe) {
+  // A hole, a box and a rock field: every kind of test the truth makes.
+  const auto w = world_with(
+      "  - {type: hole, x_m: 5, y_m: 5, radius_m: 0.6, depth_m: 1.0}\n"
+      "  - {type: box, x_m: 12, y_m: 5, size_x_m: 1, size_y_m: 1, size_z_m: 0.5}\n"
+      "  - {type: rough, x_m: 10, y_m: 14, size_x_m: 6, size_y_m: 4, density_per_m2: 2, diameter_min_m: 0.2,\n"
+      "     diameter_max_m: 0.5, height_fraction: 0.4}\n");
+  const PlatformEnvelope p = platform(0.13, 0.10, 25);
+  const ShownHazards shown(*w, p);
+  const HazardMap truth = compute_hazard_map(*w, p);
+  ASSERT_EQ(shown.map().cells, truth.cells);
+  const std::vector<std::uint64_t> all(truth.cells.size(), 1), none(truth.cells.size(), 0);
+  std::size_t hazards = 0, differ = 0, shown_without_returns = 0;
+  for (std::size_t i = 0; i < truth.cells.size(); ++i) {
+    hazards += truth.cells[i] != Hazard::kSafe;
+    differ += shown.at(i, all, 1) != truth.cells[i];
+    shown_without_returns += shown.at(i, none, 1) != Hazard::kSafe;
+  }
+  EXPECT_GT(hazards, 2000u);
+  // Every cell of the map shown: the truth but at the world's edge, whose outside
+  // returns nothing.
+  for (std::size_t i = 0; i < truth.cells.size(); ++i) {
+    const std::size_t ix = i % truth.cells_x, iy = i / truth.cells_x;
+    const bool inland = ix > 10 && iy > 10 && ix + 10 < truth.cells_x && iy + 10 < truth.cells_y;
+    if (inland && shown.at(i, all, 1) != truth.cells[i]) ADD_FAILURE() << "cell " << ix << ", " << iy;
+  }
+  EXPECT_GT(differ, 0u);  // the edge
+  EXPECT_EQ(shown_without_returns, 0u);
+  EXPECT_EQ(*shown.map().at(0.05, 10), Hazard::kNegative);
+  EXPECT_EQ(shown.at(100 * truth.cells_x + 0, all, 1), Hazard::kSafe);  // nothing beyond the edge was shown
+  EXPECT_EQ(shown.at(50 * truth.cells_x + 120, all, 2), Hazard::kSafe);  // reached before `since`: not shown
 }
 
 }  // namespace

@@ -146,9 +146,11 @@ int traversability_command(int argc, char** argv) {
                  "short-range costmap (the ring of the last second's scans, fused), compares each cell\n"
                  "within the radius with the platform's ground-truth hazard map, the cell placed by\n"
                  "the robot's true pose at the scan; cells on the boundary between traversable and\n"
-                 "hazardous ground are not scored. Prints, per hazard kind, the share of its cells no\n"
-                 "return reached (unseen), the recall of the seen (called lethal) and the misses\n"
-                 "(called traversable), and the false-positive rate on traversable cells the costmap saw.",
+                 "hazardous ground are not scored. A cell is seen when the costmap judged it at every\n"
+                 "heading. Prints, per hazard kind, the share of its cells not seen (unseen), the\n"
+                 "recall of the seen (called lethal) and the misses (called traversable); again over\n"
+                 "the hazards the fused scans' returns showed (reached what makes them hazards); and\n"
+                 "the false-positive rate on traversable cells the costmap saw.",
                  {{"--world", "NAME|FILE", "built-in world or a world file (default mine)"},
                   {"--platform", "ROBOT", "built-in robot or a robot file (default husky)"},
                   {"--seed", "N", "seed for the world and the sensors' noise"},
@@ -181,9 +183,10 @@ int traversability_command(int argc, char** argv) {
        request.header.document("urdf").text});
   talus::platform::sim::HazardOptions options;
   options.body_height_m = robot.ground_clearance_m + robot.height_m;
-  const talus::platform::sim::HazardMap hazard_map = talus::platform::sim::compute_hazard_map(
+  const talus::platform::sim::ShownHazards truth_map(
       *world, {robot.length_m, robot.width_m, robot.ground_clearance_m, robot.max_step_m, robot.max_tilt_rad}, options);
-  const talus::eval::ScoredTruth hazards(hazard_map);
+  const talus::platform::sim::HazardMap& hazard_map = truth_map.map();
+  talus::eval::ScoredTruth hazards(truth_map);
 
   talus::eval::TraversabilityScore score;
   talus::eval::ErrorMap errors(hazard_map);
@@ -196,8 +199,9 @@ int traversability_command(int argc, char** argv) {
     scored = costmap.sequence + 1;
     talus::platform::sim::TruePose truth;
     if (!app.platform()->true_pose_at(costmap.pose.stamp_ns, truth)) return;
+    hazards.add_returns(layer.labelled(), truth, costmap.sequence);
     talus::eval::score_costmap(costmap, layer.cells_per_side(), layer.config().settling.resolution_m, truth, hazards,
-                               radius_m, score, &errors);
+                               layer.at(layer.size() - 1).sequence, radius_m, score, &errors);
     if (out && picture_every > 0 && costmap.sequence % picture_every == 0) {
       // The picture is the tool's, not the stack's: its allocations are not counted.
       talus::rt::allocation_counter::disarm();
@@ -226,10 +230,18 @@ int traversability_command(int argc, char** argv) {
     std::printf("  %-12s %11llu cells  unseen %6.2f %%  recall of the seen %7.3f %%  called traversable %llu\n", name,
                 static_cast<unsigned long long>(t.cells), 100 * t.unknown_share(), 100 * t.recall(),
                 static_cast<unsigned long long>(t.missed()));
-    char field[200];
-    std::snprintf(field, sizeof field, ", \"%s_cells\": %llu, \"%s_recall\": %.5f, \"%s_unknown\": %.4f, \"%s_missed\": %llu",
+    if (t.cells > t.unknown) {
+      std::printf("  %-12s %11s shown by the returns %6.2f %% of the seen: recall %7.3f %%, called traversable %llu\n", "",
+                  "", 100.0 * static_cast<double>(t.shown) / static_cast<double>(t.cells - t.unknown),
+                  100 * t.shown_recall(), static_cast<unsigned long long>(t.shown_missed()));
+    }
+    char field[320];
+    std::snprintf(field, sizeof field,
+                  ", \"%s_cells\": %llu, \"%s_recall\": %.5f, \"%s_unknown\": %.4f, \"%s_missed\": %llu"
+                  ", \"%s_shown\": %llu, \"%s_shown_recall\": %.5f, \"%s_shown_missed\": %llu",
                   name, static_cast<unsigned long long>(t.cells), name, t.recall(), name, t.unknown_share(), name,
-                  static_cast<unsigned long long>(t.missed()));
+                  static_cast<unsigned long long>(t.missed()), name, static_cast<unsigned long long>(t.shown), name,
+                  t.shown_recall(), name, static_cast<unsigned long long>(t.shown_missed()));
     json += field;
   };
   for (std::size_t k = 1; k < score.by_hazard.size(); ++k) {

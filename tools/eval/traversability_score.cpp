@@ -6,6 +6,11 @@ namespace talus::eval {
 
 using platform::sim::Hazard;
 
+ScoredTruth::ScoredTruth(const platform::sim::ShownHazards& shown) : ScoredTruth(shown.map()) {
+  shown_ = &shown;
+  last_return_.assign(hazards_.cells.size(), 0);
+}
+
 ScoredTruth::ScoredTruth(const platform::sim::HazardMap& hazards)
     : hazards_(hazards), boundary_(hazards.cells.size(), false) {
   const std::size_t nx = hazards.cells_x, ny = hazards.cells_y;
@@ -26,16 +31,35 @@ ScoredTruth::ScoredTruth(const platform::sim::HazardMap& hazards)
 }
 
 std::optional<ScoredTruth::Cell> ScoredTruth::at(double x_m, double y_m) const noexcept {
-  const double fx = (x_m - hazards_.origin_x_m) / hazards_.resolution_m;
-  const double fy = (y_m - hazards_.origin_y_m) / hazards_.resolution_m;
-  if (!(fx >= 0 && fy >= 0 && fx < hazards_.cells_x && fy < hazards_.cells_y)) return std::nullopt;
-  const std::size_t i = static_cast<std::size_t>(fy) * hazards_.cells_x + static_cast<std::size_t>(fx);
-  return Cell{hazards_.cells[i], boundary_[i], i};
+  const platform::sim::HazardMap& map = hazards_;
+  const double fx = (x_m - map.origin_x_m) / map.resolution_m;
+  const double fy = (y_m - map.origin_y_m) / map.resolution_m;
+  if (!(fx >= 0 && fy >= 0 && fx < map.cells_x && fy < map.cells_y)) return std::nullopt;
+  const std::size_t i = static_cast<std::size_t>(fy) * map.cells_x + static_cast<std::size_t>(fx);
+  return Cell{map.cells[i], boundary_[i], i};
+}
+
+void ScoredTruth::add_returns(std::span<const nav::LabelledPoint> points, const platform::sim::TruePose& truth,
+                              std::uint64_t sequence) noexcept {
+  if (!shown_) return;
+  const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
+  for (const nav::LabelledPoint& p : points) {
+    const auto cell = at(truth.x_m + c * p.x_m - s * p.y_m, truth.y_m + s * p.x_m + c * p.y_m);
+    if (cell) last_return_[cell->index] = sequence + 1;
+  }
+}
+
+bool ScoredTruth::shown(std::size_t cell, std::uint64_t first_sequence) const noexcept {
+  return shown_ && shown_->at(cell, last_return_, first_sequence + 1) != Hazard::kSafe;
 }
 
 double HazardTally::recall() const noexcept {
   const std::uint64_t seen = cells - unknown;
   return seen == 0 ? 1.0 : static_cast<double>(lethal) / static_cast<double>(seen);
+}
+
+double HazardTally::shown_recall() const noexcept {
+  return shown == 0 ? 1.0 : static_cast<double>(shown_lethal) / static_cast<double>(shown);
 }
 
 double HazardTally::unknown_share() const noexcept {
@@ -48,6 +72,8 @@ HazardTally TraversabilityScore::hazards() const noexcept {
     all.cells += by_hazard[k].cells;
     all.lethal += by_hazard[k].lethal;
     all.unknown += by_hazard[k].unknown;
+    all.shown += by_hazard[k].shown;
+    all.shown_lethal += by_hazard[k].shown_lethal;
   }
   return all;
 }
@@ -56,9 +82,24 @@ double TraversabilityScore::false_positive_rate() const noexcept {
   return safe_seen == 0 ? 0.0 : static_cast<double>(safe_lethal) / static_cast<double>(safe_seen);
 }
 
+namespace {
+// The costmap's verdict on a cell as the truth's is given: traversable only if every
+// heading was judged and none is lethal, as the truth calls a cell safe only at every
+// heading. Costmap::worst() takes the known headings for the cell (what a planner without
+// a heading goes by); the planners read the headings themselves.
+nav::CellCost judged(const nav::Costmap& costmap, std::size_t cell) noexcept {
+  const nav::CellCost worst = costmap.worst(cell);
+  if (worst.cost == nav::kCostLethal) return worst;
+  for (std::size_t h = 0; h < nav::kHeadings; ++h) {
+    if (costmap.cells[cell * nav::kHeadings + h].cost == nav::kCostUnknown) return {};
+  }
+  return worst;
+}
+}  // namespace
+
 void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, double resolution_m,
-                   const platform::sim::TruePose& truth, const ScoredTruth& hazards, double radius_m,
-                   TraversabilityScore& score, ErrorMap* errors) noexcept {
+                   const platform::sim::TruePose& truth, const ScoredTruth& hazards, std::uint64_t first_sequence,
+                   double radius_m, TraversabilityScore& score, ErrorMap* errors) noexcept {
   ++score.costmaps;
   const double c = std::cos(truth.yaw_rad), s = std::sin(truth.yaw_rad);
   const double half = 0.5 * resolution_m * static_cast<double>(cells_per_side);
@@ -74,7 +115,7 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
         ++score.boundary_cells;
         continue;
       }
-      const nav::CellCost verdict = costmap.worst(cy * cells_per_side + cx);
+      const nav::CellCost verdict = judged(costmap, cy * cells_per_side + cx);
       if (truth_here->hazard == Hazard::kSafe) {
         if (verdict.cost == nav::kCostUnknown) continue;
         ++score.safe_seen;
@@ -90,7 +131,12 @@ void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, doub
       HazardTally& tally = score.by_hazard[static_cast<std::size_t>(truth_here->hazard)];
       ++tally.cells;
       if (verdict.cost == nav::kCostLethal) ++tally.lethal;
-      if (verdict.cost == nav::kCostUnknown) ++tally.unknown;
+      if (verdict.cost == nav::kCostUnknown) {
+        ++tally.unknown;
+      } else if (hazards.shown(truth_here->index, first_sequence)) {
+        ++tally.shown;
+        if (verdict.cost == nav::kCostLethal) ++tally.shown_lethal;
+      }
       if (errors && verdict.cost != nav::kCostLethal && verdict.cost != nav::kCostUnknown) {
         errors->add_miss(truth_here->index);
       }

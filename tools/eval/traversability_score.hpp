@@ -10,12 +10,24 @@
 // resolution, placed by a pose a few centimetres off, by another. They are counted.
 //
 // Recall is over the hazard cells the costmap has seen: a cell no return has reached is
-// unknown, neither found nor missed, and its share is reported beside the recall.
+// unknown, neither found nor missed, and its share is reported beside the recall. The
+// truth calls a cell traversable only if it is safe at every heading, so the costmap is
+// taken to call it traversable only if it judged every heading (none lethal): a cell
+// with a heading unknown is not seen. (Costmap::worst() goes by the known headings; the
+// planners read each heading.)
+//
+// A cell the costmap has seen may still hide its hazard from every return: the returns
+// under a footprint may miss the rock between a sparse lidar's rings, or the floor of a
+// hole behind its rim. So each hazard cell seen is also judged on the world cells the
+// returns of the fused scans reached (ShownHazards), and the recall is reported again
+// over the hazards so shown: what perception missed of what the sensor showed it.
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
+#include "nav/labelled_point.hpp"
 #include "nav/short_range_layer.hpp"
 #include "platform/sim/robot_sim.hpp"
 #include "platform/sim/world/hazard_map.hpp"
@@ -23,10 +35,13 @@
 
 namespace talus::eval {
 
-// The hazard map with its traversable/hazardous boundary marked.
+// The hazard map with its traversable/hazardous boundary marked, and the map cells the
+// scans' returns reached.
 class ScoredTruth {
  public:
+  // Without the world's shown hazards nothing is shown: the shown tallies stay zero.
   explicit ScoredTruth(const platform::sim::HazardMap& hazards);
+  explicit ScoredTruth(const platform::sim::ShownHazards& shown);
   struct Cell {
     platform::sim::Hazard hazard;
     bool boundary;
@@ -35,19 +50,32 @@ class ScoredTruth {
   // The truth at a world point; nullopt outside the map.
   std::optional<Cell> at(double x_m, double y_m) const noexcept;
 
+  // Scan `sequence`'s points (the robot frame), taken with the robot at `truth`.
+  void add_returns(std::span<const nav::LabelledPoint> points, const platform::sim::TruePose& truth,
+                   std::uint64_t sequence) noexcept;
+  // Whether the returns of the scans from `first_sequence` on show a hazard at `cell`.
+  bool shown(std::size_t cell, std::uint64_t first_sequence) const noexcept;
+
  private:
   const platform::sim::HazardMap& hazards_;
+  const platform::sim::ShownHazards* shown_ = nullptr;
   std::vector<bool> boundary_;
+  std::vector<std::uint64_t> last_return_;  // per map cell: 1 + the last scan reaching it, 0: none
 };
 
 struct HazardTally {
   std::uint64_t cells = 0;    // ground-truth cells of this kind within the radius
   std::uint64_t lethal = 0;   // ... the costmap calls lethal
   std::uint64_t unknown = 0;  // ... the costmap has not seen
+  // Of the seen, those whose hazard the returns showed, and of these the lethal.
+  std::uint64_t shown = 0, shown_lethal = 0;
   // The rest the costmap calls traversable: the misses.
   std::uint64_t missed() const noexcept { return cells - lethal - unknown; }
+  std::uint64_t shown_missed() const noexcept { return shown - shown_lethal; }
   // lethal over the cells seen; 1 when none was seen.
   double recall() const noexcept;
+  // lethal over the hazards shown; 1 when none was.
+  double shown_recall() const noexcept;
   double unknown_share() const noexcept;
 };
 
@@ -64,10 +92,10 @@ struct TraversabilityScore {
   double false_positive_rate() const noexcept;
 };
 
-// Adds `costmap`, taken with the robot at `truth`, to `score`, and its errors to `errors`
-// when given.
+// Adds `costmap`, taken with the robot at `truth` and fused from the scans from
+// `first_sequence` on, to `score`, and its errors to `errors` when given.
 void score_costmap(const nav::Costmap& costmap, std::size_t cells_per_side, double resolution_m,
-                   const platform::sim::TruePose& truth, const ScoredTruth& hazards, double radius_m,
-                   TraversabilityScore& score, ErrorMap* errors = nullptr) noexcept;
+                   const platform::sim::TruePose& truth, const ScoredTruth& hazards, std::uint64_t first_sequence,
+                   double radius_m, TraversabilityScore& score, ErrorMap* errors = nullptr) noexcept;
 
 }  // namespace talus::eval

@@ -27,6 +27,13 @@ struct Offset {
   double u_m, v_m;       // body frame: along, across
 };
 
+// Every pooled cell counts: the truth itself.
+struct AllShown {
+  bool operator()(std::ptrdiff_t) const noexcept { return true; }
+};
+
+}  // namespace
+
 class HazardEvaluator {
  public:
   HazardEvaluator(const World& world, const PlatformEnvelope& p, const HazardOptions& o)
@@ -47,9 +54,12 @@ class HazardEvaluator {
     margin_ = static_cast<long>(std::ceil(0.5 * std::hypot(p.length_m, p.width_m) / resolution_m_)) + 1;
     pw_ = nx_ + 2 * margin_;
     ph_ = ny_ + 2 * margin_;
+    pool();
+    footprints();
+    scratch_.reserve(offsets_[0].size());
   }
 
-  HazardMap run() {
+  HazardMap run() const {
     HazardMap map;
     map.origin_x_m = info_.origin_x_m + static_cast<double>(x0_) * info_.resolution_m;
     map.origin_y_m = info_.origin_y_m + static_cast<double>(y0_) * info_.resolution_m;
@@ -57,15 +67,23 @@ class HazardEvaluator {
     map.cells_x = static_cast<std::uint32_t>(nx_);
     map.cells_y = static_cast<std::uint32_t>(ny_);
     map.cells.assign(static_cast<std::size_t>(nx_ * ny_), Hazard::kSafe);
-    if (map.cells.empty()) return map;
-    pool();
-    footprints();
     for (long j = 0; j < ny_; ++j) {
       for (long i = 0; i < nx_; ++i) {
-        map.cells[static_cast<std::size_t>(j * nx_ + i)] = evaluate((j + margin_) * pw_ + (i + margin_));
+        map.cells[static_cast<std::size_t>(j * nx_ + i)] = evaluate((j + margin_) * pw_ + (i + margin_), AllShown{});
       }
     }
     return map;
+  }
+
+  Hazard shown(std::size_t cell, std::span<const std::uint64_t> last_shown, std::uint64_t since) const noexcept {
+    const long i = static_cast<long>(cell) % nx_, j = static_cast<long>(cell) / nx_;
+    // A pooled cell is shown if it lies on the map (the margin beyond the world never
+    // returns anything) and was reached since `since`.
+    const auto reached = [&](std::ptrdiff_t pooled) {
+      const long p = pooled % pw_ - margin_, q = pooled / pw_ - margin_;
+      return p >= 0 && q >= 0 && p < nx_ && q < ny_ && last_shown[static_cast<std::size_t>(q * nx_ + p)] >= since;
+    };
+    return evaluate((j + margin_) * pw_ + (i + margin_), reached);
   }
 
  private:
@@ -132,26 +150,33 @@ class HazardEvaluator {
     }
   }
 
-  Hazard evaluate(long centre) const {
+  template <class Shown>
+  Hazard evaluate(long centre, const Shown& shown) const {
     Hazard worst = Hazard::kSafe;
     for (const std::vector<Offset>& footprint : offsets_) {
-      const Hazard h = evaluate(centre, footprint);
+      const Hazard h = evaluate(centre, footprint, shown);
       if (h != Hazard::kSafe && (worst == Hazard::kSafe || h < worst)) worst = h;
       if (worst == Hazard::kNegative) break;  // nothing ranks higher
     }
     return worst;
   }
 
-  Hazard evaluate(long centre, const std::vector<Offset>& footprint) const {
+  // Over the footprint's shown cells: none shown, nothing to say (safe).
+  template <class Shown>
+  Hazard evaluate(long centre, const std::vector<Offset>& footprint, const Shown& shown) const {
     // Weighted least squares z = a + b u + c v through the ground cells.
     double s = 0, su = 0, sv = 0, suu = 0, suv = 0, svv = 0, sz = 0, suz = 0, svz = 0;
+    bool any = false;
     for (const Offset& f : footprint) {
+      if (!shown(centre + f.index)) continue;
+      any = true;
       const Pooled& c = pooled_[static_cast<std::size_t>(centre + f.index)];
       const double w = c.ground_cells;
       s += w, su += w * f.u_m, sv += w * f.v_m;
       suu += w * f.u_m * f.u_m, suv += w * f.u_m * f.v_m, svv += w * f.v_m * f.v_m;
       sz += c.ground_sum_m, suz += c.ground_sum_m * f.u_m, svz += c.ground_sum_m * f.v_m;
     }
+    if (!any) return Hazard::kSafe;
     if (s == 0) return Hazard::kObstacle;  // standing on top of solids: no ground under it
     double a = sz / s, b = 0, cc = 0;
     const double det = s * (suu * svv - suv * suv) - su * (su * svv - suv * sv) + sv * (su * suv - suu * sv);
@@ -164,6 +189,7 @@ class HazardEvaluator {
     bool lowered = false, low = false, step = false;
     double rise_m = 0, drop_m = 0;  // furthest above and below the plane
     for (const Offset& f : footprint) {
+      if (!shown(centre + f.index)) continue;
       const Pooled& c = pooled_[static_cast<std::size_t>(centre + f.index)];
       const double plane = a + b * f.u_m + cc * f.v_m;
       lowered = lowered || c.lowered_max_m > platform_.max_step_m;
@@ -174,7 +200,7 @@ class HazardEvaluator {
     }
     if (lowered) return Hazard::kNegative;
     const bool obstacle = rise_m > platform_.clearance_m, drop = drop_m > platform_.max_step_m;
-    if (obstacle && drop) return drop_or_obstacle(centre, footprint);
+    if (obstacle && drop) return drop_or_obstacle(centre, footprint, shown);
     if (obstacle) return Hazard::kObstacle;
     if (drop) return Hazard::kNegative;
     if (low) return Hazard::kLowCeiling;
@@ -187,11 +213,13 @@ class HazardEvaluator {
   // The tilted plane splits an edge evenly, so the footprint's median ground says where
   // the body is: mostly above the lowest ground (a drop) or below the highest top (an
   // obstacle), whichever departure from it is larger.
-  Hazard drop_or_obstacle(long centre, const std::vector<Offset>& footprint) const {
+  template <class Shown>
+  Hazard drop_or_obstacle(long centre, const std::vector<Offset>& footprint, const Shown& shown) const {
     std::vector<float>& ground = scratch_;
     ground.clear();
     float top = -kInf, bottom = kInf;
     for (const Offset& f : footprint) {
+      if (!shown(centre + f.index)) continue;
       const Pooled& c = pooled_[static_cast<std::size_t>(centre + f.index)];
       if (c.ground_cells > 0) ground.push_back(static_cast<float>(c.ground_sum_m / c.ground_cells));
       top = std::max(top, c.top_max_m);
@@ -211,8 +239,6 @@ class HazardEvaluator {
   std::array<std::vector<Offset>, kOrientations> offsets_;
   mutable std::vector<float> scratch_;  // the evaluator runs on one thread
 };
-
-}  // namespace
 
 const char* to_string(Hazard h) noexcept {
   switch (h) {
@@ -234,6 +260,15 @@ std::optional<Hazard> HazardMap::at(double x_m, double y_m) const noexcept {
 
 HazardMap compute_hazard_map(const World& world, const PlatformEnvelope& platform, const HazardOptions& options) {
   return HazardEvaluator(world, platform, options).run();
+}
+
+ShownHazards::ShownHazards(const World& world, const PlatformEnvelope& platform, const HazardOptions& options)
+    : evaluator_(std::make_unique<HazardEvaluator>(world, platform, options)), map_(evaluator_->run()) {}
+
+ShownHazards::~ShownHazards() = default;
+
+Hazard ShownHazards::at(std::size_t cell, std::span<const std::uint64_t> last_shown, std::uint64_t since) const noexcept {
+  return evaluator_->shown(cell, last_shown, since);
 }
 
 }  // namespace talus::platform::sim

@@ -24,7 +24,9 @@
 //   slope          the plane tilted more than max_tilt_rad.
 // Pooling makes the test conservative by up to half an output cell at hazard edges.
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "platform/sim/world.hpp"
@@ -61,5 +63,26 @@ struct HazardMap {
 
 HazardMap compute_hazard_map(const World& world, const PlatformEnvelope& platform,
                              const HazardOptions& options = {});
+
+class HazardEvaluator;
+
+// The truth, and the truth judged again from part of the world only — the map cells a
+// sensor's returns reached — to tell a hazard the returns showed from one no return could
+// have: a rock between a sparse lidar's rings, a hole's floor behind its rim, the world's
+// edge. Each footprint is judged on its shown cells alone (the same tests; a footprint
+// with none shown is safe: nothing to judge). Built once; a query allocates nothing.
+class ShownHazards {
+ public:
+  ShownHazards(const World& world, const PlatformEnvelope& platform, const HazardOptions& options = {});
+  ~ShownHazards();
+  const HazardMap& map() const noexcept { return map_; }
+  // Map cell `cell` (an index into map().cells) from the cells i with last_shown[i] >= since
+  // (last_shown: one entry per map cell).
+  Hazard at(std::size_t cell, std::span<const std::uint64_t> last_shown, std::uint64_t since) const noexcept;
+
+ private:
+  std::unique_ptr<HazardEvaluator> evaluator_;
+  HazardMap map_;
+};
 
 }  // namespace talus::platform::sim
