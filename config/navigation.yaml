@@ -48,6 +48,8 @@ local_planner:               # motion primitives scored on the short range (nav/
   turn_rates: 2              # turns on the spot each way, where the robot can
   lateral_speeds: 2          # sideways speeds each way, legged robots only
   first_s: 1.0               # the first motion; the continuation fills the horizon
+  reach_s: 0.5               # the dynamic window: first motions within what the platform turns
+                             # and slows from its measured twist in this time, at its accelerations
   min_horizon_s: 2.0         # the horizon grows with speed between these
   max_horizon_s: 4.0
   reach_fraction: 0.8        # no primitive reaches beyond this share of the short range

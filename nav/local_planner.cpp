@@ -202,12 +202,13 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
 }
 
 LocalPlan LocalPlanner::select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const ProgressField& to_go,
-                               const Twist2D& current) noexcept {
+                               const Twist2D& command, const Twist2D& measured) noexcept {
   prepare(costmap, mid_range);
-  return score(costmap, to_go, current);
+  return score(costmap, to_go, command, measured);
 }
 
-LocalPlan LocalPlanner::score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& current) const noexcept {
+LocalPlan LocalPlanner::score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& command,
+                              const Twist2D& measured) const noexcept {
   LocalPlan plan;
   plan.origin = {costmap.pose.x_m, costmap.pose.y_m, costmap.pose.yaw_rad};
   plan.stamp_ns = costmap.pose.stamp_ns;
@@ -218,7 +219,6 @@ LocalPlan LocalPlanner::score(const Costmap& costmap, const ProgressField& to_go
 
   const MotionPrimitiveConfig& limits = library_.config();
   const bool penalise_reversing = to_go.penalises_reversing();
-  const double reachable_change = limits.max_accel_mps2 * limits.first_s + 1e-9;
   const double wanted_clearance = std::max(1e-9, config_.clearance_m / limits.resolution_m * kStraight);
   const std::size_t continuations = library_.continuations();
   const ScoringView view{costmap.cells.data(), clearance_.data(),
@@ -226,18 +226,33 @@ LocalPlan LocalPlanner::score(const Costmap& costmap, const ProgressField& to_go
                          static_cast<std::uint32_t>(std::lround(config_.unknown_near_lethal_m / limits.resolution_m * kStraight)),
                          remembered_.data(), rim_.data(),
                          static_cast<std::uint32_t>(std::lround(config_.rim_margin_m / limits.resolution_m * kStraight))};
+  // The dynamic window about the measured twist (see the header), never narrower than the
+  // library's steps, and never wider in yaw rate than the top rate.
+  const double slowing = std::max(limits.max_accel_mps2 * config_.reach_s, library_.speed_step_mps()) + 1e-9;
+  // Speeding up: whatever the first motion reaches; its sweep is ahead of the robot on its path.
+  const double speeding = limits.max_accel_mps2 * limits.first_s + 1e-9;
+  const double yaw_window =
+      std::max(std::min(limits.max_yaw_accel_radps2 * config_.reach_s, limits.max_yaw_rate_radps), library_.yaw_rate_step_radps()) +
+      1e-9;
+  const auto reachable = [&](double wanted, double now) {
+    // How much of the motion now must be given up, and how much gained: all of it, and
+    // all of the wanted, when the wanted goes the other way.
+    const bool onward = wanted * now >= 0;
+    const double given_up = onward ? std::max(0.0, std::abs(now) - std::abs(wanted)) : std::abs(now);
+    const double gained = onward ? std::max(0.0, std::abs(wanted) - std::abs(now)) : std::abs(wanted);
+    return given_up <= slowing && gained <= speeding;
+  };
   double best_value = -std::numeric_limits<double>::infinity();
   for (std::size_t f = 0; f < library_.first_motions(); ++f) {
     const Twist2D& first = library_.first(f).twist;
-    if (std::abs(first.speed_mps - current.speed_mps) > reachable_change ||
-        std::abs(first.lateral_mps - current.lateral_mps) > reachable_change ||
-        std::abs(first.yaw_rate_radps - current.yaw_rate_radps) > limits.max_yaw_rate_radps + 1e-9) {
+    if (!reachable(first.speed_mps, measured.speed_mps) || !reachable(first.lateral_mps, measured.lateral_mps) ||
+        std::abs(first.yaw_rate_radps - measured.yaw_rate_radps) > yaw_window) {
       continue;
     }
     ++plan.admissible_first_motions;
     SweepTotals head;
     if (!walk(library_.first_sweep(f), view, head)) continue;
-    const double steering = config_.smoothness_weight * std::abs(first.yaw_rate_radps - current.yaw_rate_radps) +
+    const double steering = config_.smoothness_weight * std::abs(first.yaw_rate_radps - command.yaw_rate_radps) +
                             (first.speed_mps < 0 && penalise_reversing ? config_.reverse_weight : 0.0);
     std::uint32_t safe = 0, best_k = 0;
     double best_score = -std::numeric_limits<double>::infinity();

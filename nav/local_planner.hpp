@@ -40,11 +40,21 @@
 //   − smoothness — per rad/s of yaw rate away from the current command, and a penalty for
 //                  backing up unless the field is for backing out;
 // and a first motion's value is its best continuation's score plus safe_weight times the
-// share of its continuations that are safe. First motions the platform cannot reach from
-// the current speed within the first motion (max_accel_mps2) are not considered, nor those
-// turning more than the top yaw rate away from the current one: a sweep assumes its yaw
-// rate from the start, and the drives take half a second to reverse a full turn — choosing
-// hard left and hard right in turn, the robot weaved through a pole field into a pole.
+// share of its continuations that are safe.
+//
+// Only the first motions the platform can follow from its measured twist are considered
+// (a dynamic window). A sweep assumes its twist from the start; the tracker holds the
+// robot to the primitive's path, not its clock, so a robot still speeding up is merely
+// behind on the path the sweep covers (any speed it reaches within the first motion is
+// allowed), but one that must slow down, or turn at another rate, is carried beyond it.
+// So the first motion may slow the motion in each direction, and change the yaw rate, by
+// no more than the platform does in reach_s at its accelerations (at least a step of the
+// library; in yaw rate never more than the top rate — choosing hard left and hard right
+// in turn, the robot once weaved through a pole field into a pole): the robot's lead over
+// the sweep stays within half the acceleration times reach_s squared. Measured, not
+// commanded: the drives lag the commands by half a second and more, and a window about
+// the last command let the plans turn on the spot, the other way each plan, while the
+// tracks still carried the robot on at 0.7 m/s — into a wall (the mine, the Telemax).
 //
 // When no first motion is safe the plan says so — kNothingSafe, the robot stops — and so
 // it does when the robot's own place has no way to the goal (kNoRoute): reasons the
@@ -74,6 +84,7 @@ struct LocalPlannerConfig {
   double smoothness_weight = 0.1;  // per rad/s
   double reverse_weight = 0.4;
   double safe_weight = 0.2;
+  double reach_s = 0.5;  // the dynamic window: the twists the platform reaches from the measured one in this time
 };
 
 // kHeld: the health monitor holds the robot still (rebuilding the maps, or a safe stop).
@@ -99,17 +110,24 @@ class LocalPlanner {
 
   // `costmap`: the fused short-range costmap (the library's grid); `mid_range`: the
   // mid-range grid and `to_go` the field to make progress on, both in the odometry frame the
-  // costmap's pose is given in; `current`: the command now.
+  // costmap's pose is given in; `command`: the command now; `measured`: the platform's
+  // twist now.
   // Forgets what the short range saw (a recovery rebuilds the maps from fresh scans).
   void forget() noexcept { last_seen_.forget(); }
 
   LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const ProgressField& to_go,
-                   const Twist2D& current) noexcept;
+                   const Twist2D& command, const Twist2D& measured) noexcept;
+  // A platform moving as it was told.
+  LocalPlan select(const Costmap& costmap, const CostToGo::CostGrid& mid_range, const ProgressField& to_go,
+                   const Twist2D& steady) noexcept {
+    return select(costmap, mid_range, to_go, steady, steady);
+  }
 
   // select()'s two halves, apart for the benchmark: what it derives from the costmaps
   // once (the distance transforms, the mid range's memory), then the primitives scored.
   void prepare(const Costmap& costmap, const CostToGo::CostGrid& mid_range) noexcept;
-  LocalPlan score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& current) const noexcept;
+  LocalPlan score(const Costmap& costmap, const ProgressField& to_go, const Twist2D& command,
+                  const Twist2D& measured) const noexcept;
 
  private:
   const MotionPrimitiveLibrary& library_;

@@ -44,6 +44,7 @@ MotionPrimitiveLibrary::MotionPrimitiveLibrary(const MotionPrimitiveConfig& conf
                                 "and the horizon longer than the first motion");
   }
   top_speed_mps_ = std::min(config.max_speed_mps, config.max_length_m / config.min_horizon_s);
+  speed_step_mps_ = top_speed_mps_ / static_cast<double>(config.speeds);
   for (std::size_t i = 1; i <= config.speeds; ++i) {
     const double v = top_speed_mps_ * static_cast<double>(i) / static_cast<double>(config.speeds);
     const double k = max_curvature(config, v);
@@ -52,12 +53,14 @@ MotionPrimitiveLibrary::MotionPrimitiveLibrary(const MotionPrimitiveConfig& conf
   if (config.min_turn_radius_m == 0) {
     for (std::size_t r = 1; r <= config.turn_rates; ++r) {
       const double w = config.max_yaw_rate_radps * static_cast<double>(r) / static_cast<double>(config.turn_rates);
+      if (r == 1) yaw_rate_step_radps_ = w;
       add_first({0, 0, w});
       add_first({0, 0, -w});
     }
   }
   if (config.reverse_speed_mps > 0) {
     const double v = std::min(config.reverse_speed_mps, top_speed_mps_);
+    speed_step_mps_ = std::max(speed_step_mps_, v);
     const double k = max_curvature(config, v);
     for (std::size_t j = 0; j < config.curvatures; ++j) add_first({-v, 0, v * k * level(j, config.curvatures)});
   }
@@ -65,6 +68,7 @@ MotionPrimitiveLibrary::MotionPrimitiveLibrary(const MotionPrimitiveConfig& conf
     const double lateral = std::min(config.max_lateral_mps, top_speed_mps_);
     for (std::size_t l = 1; l <= config.lateral_speeds; ++l) {
       const double vy = lateral * static_cast<double>(l) / static_cast<double>(config.lateral_speeds);
+      if (l == 1) speed_step_mps_ = std::max(speed_step_mps_, vy);
       for (const double side : {vy, -vy}) {
         for (const double vx : {0.0, 0.5 * top_speed_mps_}) {
           for (const double w : {-0.25, 0.0, 0.25}) add_first({vx, side, w * config.max_yaw_rate_radps});

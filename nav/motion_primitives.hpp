@@ -32,7 +32,7 @@ namespace talus::nav {
 
 struct MotionPrimitiveConfig {
   // The platform.
-  double max_speed_mps = 1.0, max_accel_mps2 = 1.0, max_yaw_rate_radps = 1.5;
+  double max_speed_mps = 1.0, max_accel_mps2 = 1.0, max_yaw_rate_radps = 1.5, max_yaw_accel_radps2 = 6.0;
   double min_turn_radius_m = 0;  // 0: turns on the spot
   double reverse_speed_mps = 0;  // backs up at this speed; 0: never
   double max_lateral_mps = 0;    // moves sideways up to this speed; 0: never
@@ -83,6 +83,10 @@ class MotionPrimitiveLibrary {
   const Twist2D& twist_at(std::size_t f, std::size_t k, double t_s) const noexcept;
 
   double top_speed_mps() const noexcept { return top_speed_mps_; }  // after the cap
+  // The library's steps from standing: the slowest forward, reverse or sideways speed, the
+  // slowest turn on the spot (0 where it has none) — a dynamic window is never narrower.
+  double speed_step_mps() const noexcept { return speed_step_mps_; }
+  double yaw_rate_step_radps() const noexcept { return yaw_rate_step_radps_; }
   std::size_t entries_total() const noexcept { return entries_.size(); }
   const MotionPrimitiveConfig& config() const noexcept { return config_; }
 
@@ -97,7 +101,7 @@ class MotionPrimitiveLibrary {
   Sweep sweep(const Pose2D& start, const Motion& motion, std::vector<std::uint32_t>& scratch);
 
   MotionPrimitiveConfig config_;
-  double top_speed_mps_ = 0;
+  double top_speed_mps_ = 0, speed_step_mps_ = 0, yaw_rate_step_radps_ = 0;
   std::vector<Motion> firsts_, continuations_;
   std::vector<Sweep> first_sweeps_, continuation_sweeps_;
   std::vector<Pose2D> first_ends_, ends_;

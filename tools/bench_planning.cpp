@@ -119,7 +119,7 @@ void BM_LocalScoring(benchmark::State& state) {
   planner.prepare(short_range().fused(), mid_range().grid());
   LocalPlan plan;
   for (auto _ : state) {
-    plan = planner.score(short_range().fused(), to_go, {0.5, 0.0, 0.0});
+    plan = planner.score(short_range().fused(), to_go, {0.5, 0.0, 0.0}, {0.5, 0.0, 0.0});
     benchmark::DoNotOptimize(plan);
   }
   state.counters["primitives"] = static_cast<double>(library.primitives());

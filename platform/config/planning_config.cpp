@@ -37,11 +37,12 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   p.max_speed_mps = robot.max_speed_mps;
   p.max_accel_mps2 = robot.max_accel_mps2;
   p.max_yaw_rate_radps = robot.max_yaw_rate_radps;
+  p.max_yaw_accel_radps2 = robot.max_yaw_accel_radps2();
   p.min_turn_radius_m = robot.min_turn_radius_m;
 
   const YAML::Node l = r.map(r.root(), "local_planner", "");
   r.allow_only(l, "local_planner",
-               {"speeds", "curvatures", "continuations", "turn_rates", "lateral_speeds", "first_s", "min_horizon_s",
+               {"speeds", "curvatures", "continuations", "turn_rates", "lateral_speeds", "first_s", "reach_s", "min_horizon_s",
                 "max_horizon_s", "reach_fraction", "reverse_speed_fraction", "lateral_speed_fraction", "unknown_cost",
                 "blind_margin_m", "unknown_near_lethal_m", "rim_margin_m",
                 "cost_weight", "clearance_m", "clearance_weight", "smoothness_weight", "reverse_weight", "safe_weight",
@@ -77,6 +78,7 @@ PlanningConfig parse_planning_config(const std::string& text, const std::string&
   lp.smoothness_weight = r.required_in_range<double>(l, "smoothness_weight", s, 0.0, 100.0);
   lp.reverse_weight = r.required_in_range<double>(l, "reverse_weight", s, 0.0, 100.0);
   lp.safe_weight = r.required_in_range<double>(l, "safe_weight", s, 0.0, 100.0);
+  lp.reach_s = r.required_in_range<double>(l, "reach_s", s, 0.01, p.first_s);
   c.waypoint_tolerance_m = r.required_in_range<double>(l, "waypoint_tolerance_m", s, 0.05, 10.0);
 
   const YAML::Node m = r.map(r.root(), "mid_range_planner", "");

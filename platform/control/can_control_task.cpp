@@ -20,8 +20,8 @@ TwistLimits limits_of(const RobotConfig& robot) {
   TwistLimits limits;
   limits.accel_mps2 = robot.max_accel_mps2;
   limits.jerk_mps3 = 4 * robot.max_accel_mps2;
-  limits.yaw_accel_radps2 = 4 * robot.max_yaw_rate_radps;
-  limits.yaw_jerk_radps3 = 16 * robot.max_yaw_rate_radps;
+  limits.yaw_accel_radps2 = robot.max_yaw_accel_radps2();
+  limits.yaw_jerk_radps3 = 4 * robot.max_yaw_accel_radps2();
   return limits;
 }
 

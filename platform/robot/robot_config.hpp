@@ -35,6 +35,8 @@ struct RobotConfig {
   double track_width_factor = 1.0;
   double max_speed_mps = 0, max_accel_mps2 = 0, max_yaw_rate_radps = 0;
   double max_tilt_rad = 0, max_step_m = 0, min_turn_radius_m = 0;
+  // The drives reach the top yaw rate from standing in a quarter of a second.
+  double max_yaw_accel_radps2() const noexcept { return 4 * max_yaw_rate_radps; }
   bool stair_mode = false;  // settle on the contact envelopes (nav/settling.hpp): tracks on stairs
   std::optional<CanConfig> can;  // its CiA 402 drives; none for a legged robot (body velocity over UDP)
   std::string text;  // the YAML as written, for log headers

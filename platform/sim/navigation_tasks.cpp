@@ -59,8 +59,8 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
       case drivers::OdometrySource::kWheel:
         // A legged robot's controller: its leg odometry's body speed along the gyro's heading.
         if (feedback_ == nullptr) {
-          observe(OdometrySourceId::kWheelInertial,
-                  wheels_.step(stamp, {d.vx_mps, d.vy_mps, gyro_z_radps_}, roll_rad_, pitch_rad_));
+          body_ = {d.vx_mps, d.vy_mps, gyro_z_radps_};
+          observe(OdometrySourceId::kWheelInertial, wheels_.step(stamp, body_, roll_rad_, pitch_rad_));
         }
         break;
       case drivers::OdometrySource::kLio:
@@ -73,8 +73,8 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
   CanControlState drives{};
   if (feedback_ != nullptr && feedback_->read(context, drives)) {
     // What the drives measured, as of the control task's last period.
-    observe(OdometrySourceId::kWheelInertial,
-            wheels_.step(context.time_ns, {drives.measured_speed_mps, 0, gyro_z_radps_}, roll_rad_, pitch_rad_));
+    body_ = {drives.measured_speed_mps, 0, gyro_z_radps_};
+    observe(OdometrySourceId::kWheelInertial, wheels_.step(context.time_ns, body_, roll_rad_, pitch_rad_));
   }
   if (mux_.update(context.time_ns)) keep_output();
 
@@ -95,7 +95,8 @@ void OdometryIngestTask::step(const rt::TaskContext& context) {
         drivers::OdometrySource::kWheel, drivers::OdometrySource::kLio, drivers::OdometrySource::kVio};
     const nav::OdometrySample& p = mux_.pose();
     estimate = {p.x_m, p.y_m, p.z_m, p.yaw_rad, p.roll_rad, p.pitch_rad, p.stamp_ns,
-                static_cast<std::uint32_t>(kDatagramSource[static_cast<std::size_t>(mux_.followed())]), 0};
+                static_cast<std::uint32_t>(kDatagramSource[static_cast<std::size_t>(mux_.followed())]), 0,
+                body_.speed_mps, body_.lateral_mps, gyro_z_radps_};
   }
   output_.publish(context, estimate);
   OdometryHealth health{};

@@ -30,6 +30,10 @@ struct PoseEstimate {
   std::int64_t stamp_ns;
   std::uint32_t source;  // drivers::OdometrySource of the pose, 0 before the first
   std::uint32_t reserved;
+  // The body's twist as measured, whatever the pose follows: the drives' speed (a legged
+  // robot's: its legs') and the gyro's yaw rate — where the platform is, for the local
+  // planner's choice of what it can reach next.
+  double speed_mps, lateral_mps, yaw_rate_radps;
 };
 
 // Over every lidar.
@@ -99,6 +103,7 @@ class OdometryIngestTask final : public rt::Task, public drivers::SensorMotion {
   std::array<Stamped, kHistory> history_{};
   std::size_t history_count_ = 0, history_next_ = 0;
   double gyro_z_radps_ = 0, roll_rad_ = 0, pitch_rad_ = 0;  // the IMU's latest
+  nav::Twist2D body_;  // the drives' (or legs') latest speeds with the gyro's yaw rate
   std::uint64_t malformed_ = 0;
   std::int64_t last_step_ns_ = -1;
   std::array<SourceRecord, nav::kOdometrySources> record_{};

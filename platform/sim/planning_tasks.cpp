@@ -68,7 +68,13 @@ void LocalPlannerTask::step(const rt::TaskContext& context) {
       const nav::ProgressField& field = moving_recovery
                                             ? static_cast<const nav::ProgressField&>(recovery)
                                             : mid_range_planner_.cost_to_go();
-      state_.plan = planner_.select(costmap, mid_range_.layer().grid(), field, state_.plan.twist);
+      const nav::Twist2D command = state_.plan.twist;
+      nav::Twist2D measured = command;
+      PoseEstimate pose{};
+      if (pose_ != nullptr && pose_->read(context, pose) && pose.source != 0) {
+        measured = {pose.speed_mps, pose.lateral_mps, pose.yaw_rate_radps};
+      }
+      state_.plan = planner_.select(costmap, mid_range_.layer().grid(), field, command, measured);
       ++state_.plans;
       if (state_.plan.status == nav::LocalPlanStatus::kNothingSafe) ++state_.nothing_safe;
       if (state_.plan.status == nav::LocalPlanStatus::kNoRoute) ++state_.no_route;

@@ -73,6 +73,9 @@ class LocalPlannerTask final : public rt::Task {
   void attach(const nav::HealthDecision& decision) noexcept { decision_ = &decision; }
   // Forgets what the planner remembers of the short range (a recovery clears the maps).
   void forget() noexcept { planner_.forget(); }
+  // The pose estimate, for the platform's measured twist; without it the planner takes the
+  // platform to move as it was last told.
+  void measure_twist(const rt::RecordedChannel<PoseEstimate>& pose) noexcept { pose_ = &pose; }
 
  private:
   nav::LocalPlanner planner_;
@@ -82,6 +85,7 @@ class LocalPlannerTask final : public rt::Task {
   nav::WaypointRoute& route_;
   std::uint64_t next_sequence_ = 0;  // the first fused costmap not yet planned on
   const nav::HealthDecision* decision_ = nullptr;
+  const rt::RecordedChannel<PoseEstimate>* pose_ = nullptr;
   PlanState state_{};
   rt::RecordedChannel<PlanState> output_;
 };

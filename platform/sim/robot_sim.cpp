@@ -153,7 +153,7 @@ void RobotSim::step(double dt_s, const BodyCommand& command) {
   const double lat_cmd = limited.lateral_mps, w_cmd = limited.yaw_rate_radps;
   wheel_speed_mps_ = approach(wheel_speed_mps_, v_cmd, robot_.max_accel_mps2 * dt_s);
   lateral_mps_ = approach(lateral_mps_, lat_cmd, robot_.max_accel_mps2 * dt_s);
-  wheel_yaw_rate_radps_ = approach(wheel_yaw_rate_radps_, w_cmd, 4.0 * robot_.max_yaw_rate_radps * dt_s);
+  wheel_yaw_rate_radps_ = approach(wheel_yaw_rate_radps_, w_cmd, robot_.max_yaw_accel_radps2() * dt_s);
 
   // Mud: slip, and a slow robot sinking in until it cannot drive out.
   const Surface& surface = world_.surface(pose_.x_m, pose_.y_m);

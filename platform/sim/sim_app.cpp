@@ -158,6 +158,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
                                                   live ? platform_->can_transmit() : nullptr);
   if (robot_.can) odometry_->use_drive_feedback(can_control_->output());
   mid_range_planner_->watch_slip(odometry_->health(), odometry_->output());
+  local_planner_->measure_twist(odometry_->output());
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
                                                         *short_range_, *mid_range_, *long_range_, *local_planner_,
@@ -168,7 +169,7 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   // Channels: writer -> readers. odometry_ingest also hands its pose history to
   // lidar_ingest down the sensing group's chain.
   odometry_->output().let().reserve(
-      rt::let_depth(schedule_, "odometry_ingest", {"drive", "mid_range_planner", HealthMonitorTask::kName}));
+      rt::let_depth(schedule_, "odometry_ingest", {"drive", "mid_range_planner", "local_planner", HealthMonitorTask::kName}));
   odometry_->health().let().reserve(
       rt::let_depth(schedule_, "odometry_ingest", {"mid_range_planner", HealthMonitorTask::kName}));
   drive_->output().let().reserve(rt::let_depth(schedule_, "drive", {"can_control"}));

@@ -12,6 +12,7 @@ inline nav::MotionPrimitiveConfig husky_primitives() {
   c.max_speed_mps = 1.0;
   c.max_accel_mps2 = 1.0;
   c.max_yaw_rate_radps = std::numbers::pi / 2;
+  c.max_yaw_accel_radps2 = 4 * c.max_yaw_rate_radps;  // RobotConfig::max_yaw_accel_radps2()
   c.reverse_speed_mps = 0.3;
   return c;
 }

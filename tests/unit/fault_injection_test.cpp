@@ -88,8 +88,8 @@ TEST(FaultInjection, OneOfTwoLidarsSilentTheOtherSeesOn) {
   const std::string s = run_with("one-lidar", "{at_s: 10, fault: lidar_silent, lidar: 1, for_s: 10}", "telemax");
   expect_goal(s);
   EXPECT_EQ(summary_number(s, "blind_episodes"), 0.0) << s;
-  // Two lidars over the 39.1 s run make 782 scans; the front one missed 10 s of them.
-  EXPECT_EQ(summary_number(s, "lidar_scans"), 681.0) << s;
+  // Two lidars over the 38.9 s run make 777 scans; the front one missed 10 s of them.
+  EXPECT_EQ(summary_number(s, "lidar_scans"), 677.0) << s;
 }
 
 TEST(FaultInjection, AllLidarsSilentBrieflyTheRobotWaitsAndGoesOn) {
@@ -200,12 +200,15 @@ TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {
   const std::string s = run_with("mud", "{at_s: 10, fault: mud, radius_m: 3, slip: 0.8, sink_mps: 0.03}");
   expect_whole_and_safe(s);
   EXPECT_TRUE(has(s, "\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]")) << s;
-  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 0}")) << s;
+  // The first backtrack gets it going, not out: no progress again, and the rest of the
+  // ladder fails.
+  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 0}")) << s;
   EXPECT_TRUE(has(s, "\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 1}"))
       << s;
-  EXPECT_EQ(summary_number(s, "recoveries_failed"), 4.0) << s;
+  EXPECT_EQ(summary_number(s, "recoveries_succeeded"), 1.0) << s;
+  EXPECT_EQ(summary_number(s, "recoveries_failed"), 3.0) << s;
   EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"every recovery tried\"")) << s;
-  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.5) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.7) << s;
 }
 
 }  // namespace

@@ -75,8 +75,10 @@ TEST(LocalPlanner, OpenGroundGoesStraightAtFullSpeed) {
   EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 1.0);
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
   EXPECT_EQ(plan.safe_continuations, 11u);
-  // From 1 m/s every forward speed and the turns on the spot are within reach, reversing is not.
-  EXPECT_EQ(plan.safe_first_motions, 4u * 31 + 4);
+  // From 1 m/s the speeds within the window's 0.5 m/s (1 m/s^2 x 0.5 s: 0.5, 0.75 and
+  // 1.0) at every curvature (the yaw window is the top rate); turning on the spot and
+  // reversing are out of reach.
+  EXPECT_EQ(plan.safe_first_motions, 3u * 31);
   EXPECT_EQ(plan.costmap_sequence, 7u);
   // 3 m in 3 s straight down the cost to go.
   EXPECT_NEAR(plan.score, 1.0, 0.02);
@@ -84,13 +86,31 @@ TEST(LocalPlanner, OpenGroundGoesStraightAtFullSpeed) {
 
 TEST(LocalPlanner, FromRestNoFasterThanTheAccelerationAllows) {
   MotionPrimitiveConfig m = husky();
-  m.max_accel_mps2 = 0.5;
+  m.max_accel_mps2 = 0.5;  // 0.5 m/s within the 1 s first motion
   Planner p(m);
   const ToGo to_go(8.125, 0.125);
   const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
   EXPECT_DOUBLE_EQ(plan.twist.speed_mps, 0.5);
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
+}
+
+// Told to turn on the spot, while the tracks still carry the robot on at 0.6 m/s: the
+// window is about the measured twist, so the plan goes on at 0.25 m/s or faster — a turn
+// on the spot's sweep would leave out the ground the robot covers before it stands. Had
+// the robot been standing, as it was told, every first motion would have been within reach.
+TEST(LocalPlanner, ChoosesFromWhereThePlatformIsNotWhereItWasTold) {
+  Planner p;
+  const ToGo to_go(0.125, 8.125);  // on the left
+  const LocalPlan lagging = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {0, 0, 1.5}, {0.6, 0, 0});
+  ASSERT_EQ(lagging.status, LocalPlanStatus::kMoving);
+  // Slowing by the window's 0.5 m/s at most: every forward speed, at every curvature.
+  EXPECT_EQ(lagging.admissible_first_motions, 4u * 31);
+  EXPECT_GE(lagging.twist.speed_mps, 0.25);
+  EXPECT_GT(lagging.twist.yaw_rate_radps, 0.0);
+  const LocalPlan standing = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {0, 0, 1.5}, {});
+  // 4 speeds x 31 curvatures, 4 turns on the spot, 31 reverse arcs.
+  EXPECT_EQ(standing.admissible_first_motions, 4u * 31 + 4 + 31);
 }
 
 TEST(LocalPlanner, SteersThroughTheGapBesideAWall) {
@@ -302,10 +322,10 @@ TEST(LocalPlanner, NeverReversesAFullTurnInOneDecision) {
   const double top = husky().max_yaw_rate_radps;
   const LocalPlan plan = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, -top});
   ASSERT_EQ(plan.status, LocalPlanStatus::kMoving);
+  // Of the 31 curvatures, the 16 turning right or straight (the yaw window is the top
+  // rate), at the 3 speeds within the 0.5 m/s window of 1 m/s.
   EXPECT_DOUBLE_EQ(plan.twist.yaw_rate_radps, 0.0);
-  // Of the 4 speeds x 31 curvatures, the 16 turning right or straight, and the 2 turns
-  // on the spot to the right.
-  EXPECT_EQ(plan.admissible_first_motions, 4u * 16 + 2);
+  EXPECT_EQ(plan.admissible_first_motions, 3u * 16);
   const LocalPlan from_straight = p.planner.select(costmap(0, kOnACentre), to_go.grid, to_go.planner, {1.0, 0, 0});
   EXPECT_GT(from_straight.twist.yaw_rate_radps, 0.0);
 }

@@ -97,7 +97,7 @@ TEST(PlannedDrive, BoxedInTheHuskyClimbsTheNoRouteLadderAndStopsSafely) {
   EXPECT_EQ(summary_number(summary, "recoveries_failed"), 1.0) << summary;
   EXPECT_NE(summary.find("\"safe_stop\": true"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 25.7) << summary;
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 25.9) << summary;
   EXPECT_LT(summary_number(summary, "sim_time_s"), 26.5) << summary;  // over at rest, not at the 120 s limit
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
@@ -125,22 +125,23 @@ TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
 
 // Up a ramp within the Husky's tilt limit but within the monitor's margin of it. Each time
 // it leans more than 20 degrees it backs down the trail it came by; the third time there
-// (the tip-over ladder is two backtracks) it stops safely rather than try again. The
-// simulator's tilt peaks at 24.65 degrees, at the ramp's foot, a plan before the monitor
-// sees it (24.26 without the margin, tip_margin_deg 0, where the Husky pokes at the ramp
-// until the time limit): the margin ends the attempts; it cannot take back the first lean.
+// (the tip-over ladder is two backtracks) it stops safely rather than try again. Between
+// the leans it twice makes no progress at the ramp's foot and backs off. The simulator's
+// tilt peaks at 24.24 degrees, a plan before the monitor sees it: at 10 Hz the margin
+// ends the attempts; it cannot take back the first lean.
 TEST(PlannedDrive, LeaningWithinItsTiltMarginTheHuskyBacksDownAndStopsSafely) {
   const std::string dir = fresh_dir("planned-lean-ramp");
   ASSERT_EQ(record_sim(dir, test_world("lean_ramp"), "husky", 0, std::nullopt, true, "", "planned"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_LT(summary_number(summary, "max_tilt_deg"), 25.0) << summary;
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 3}"),
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 3}"),
             std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 3, \"max_clearance\": 0, \"wall_follow\": 0}"),
+  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 4, \"max_clearance\": 0, \"wall_follow\": 0}"),
             std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 4.0) << summary;
   EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 66.7) << summary;
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 89.7) << summary;
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
