@@ -28,6 +28,12 @@ CostToGo::CostToGo(const CostToGoConfig& config, std::size_t cells_per_side, dou
       step_(cells_per_side * cells_per_side * kAxes),
       step_seen_near_({cells_per_side, cells_per_side}, resolution_m, 0),
       slipped_({cells_per_side, cells_per_side}, resolution_m, 0),
+      seen_traversable_({cells_per_side, cells_per_side}, resolution_m,
+                        [] {
+                          std::array<std::uint16_t, kAxes> none;
+                          none.fill(kNotSeen);
+                          return none;
+                        }()),
       distance_(cells_per_side * cells_per_side, kInfinite),
       next_(cells_per_side * cells_per_side),
       previous_(cells_per_side * cells_per_side) {
@@ -111,18 +117,32 @@ void CostToGo::overlay(const NearView& near, const CostGrid& costs, const WallGr
           }
         }
       }
-      const auto& coarse = costs.at({origin_[0] + u, origin_[1] + v});
+      const CostGrid::Index at{origin_[0] + u, origin_[1] + v};
+      const auto& coarse = costs.at(at);
+      auto& remembered = seen_traversable_.at(at);
       for (std::size_t axis = 0; axis < kAxes; ++axis) {
         std::uint16_t& step = step_[static_cast<std::size_t>(v * side + u) * kAxes + axis];
         if (best[axis] == kCostUnknown) {
-          // Hidden from the short range although within its view — a shadow, the far side
-          // of a crest: the coarse layer's step there came from grazing views and is no
-          // better than unknown. Its negatives still block (a rim, seen from above).
+          // Hidden from the short range now — within its blind radius, a shadow, the far
+          // side of a crest. The coarse layer's negatives still block (a rim, seen from
+          // above, whatever the short range made of it from afar). Otherwise, where the
+          // short range last saw the cell traversable, that stands: the coarse layer's
+          // footprint, and the long range's metre voxels, close a gap the robot fits
+          // through (a 1.4 m gap in 2 m walls for the Husky, 0.67 m wide, once the gap
+          // was inside the blind radius). Where it never did, the coarse layer's step came
+          // from grazing views and is no better than unknown, unless the long range sees
+          // a wall there.
           const CellCost seen = along(coarse, axis);
-          if (seen.cost == kCostLethal && (seen.reasons & kReasonNegative) == 0 && !wall_at(walls, u, v)) step = unknown;
+          if ((seen.reasons & kReasonNegative) != 0) continue;
+          if (remembered[axis] != kNotSeen) {
+            step = remembered[axis];
+          } else if (seen.cost == kCostLethal && !wall_at(walls, u, v)) {
+            step = unknown;
+          }
           continue;
         }
         step = best[axis] <= kCostMaxTraversable ? traversable_step(best[axis]) : std::uint16_t{0};
+        remembered[axis] = step != 0 ? step : kNotSeen;
       }
     }
   }
@@ -169,6 +189,7 @@ void CostToGo::plan(const CostGrid& costs, const WallGrid& walls, const NearView
       }
     }
   }
+  seen_traversable_.move_to(origin_);
   if (near != nullptr) overlay(*near, costs, walls, unknown);
   slipped_.move_to(origin_);
   const std::uint16_t slippery = units(config_.slip_factor);

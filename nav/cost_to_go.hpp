@@ -11,11 +11,15 @@
 // the finest layer that sees it:
 //   - the short range's fused costmap, where it has seen the cell: the best of its 0.1 m
 //     cells under the mid cell (a gap the coarse footprint closes stays open), blocked
-//     where all it saw there is lethal. Where its view has no return (a shadow, the far
-//     side of a crest) the mid range's steps there came from grazing views and cost the
-//     unknown rate; its negatives still block, and so do its steps where the long range
-//     sees a wall (beside the robot, where no beam of the short range's ring reached a
-//     tunnel's wall, the way led through it into the unseen rock behind);
+//     where all it saw there is lethal. Where its view has no return now (the blind
+//     radius, a shadow, the far side of a crest) its last traversable verdict on the cell
+//     stands, unless the mid range sees a negative there: a gap stays open as the robot
+//     drives into it (the Telemax through the mine's 1.1 m passage, which it had turned
+//     back from). Where the short range never saw the cell traversable, the mid range's
+//     steps there came from grazing views and cost the unknown rate; its negatives still
+//     block, and so do its steps where the long range sees a wall (beside the robot,
+//     where no beam of the short range's ring reached a tunnel's wall, the way led
+//     through it into the unseen rock behind);
 //   - the mid range, out to trusted_m from the robot: a lethal cell cannot be entered —
 //     unless roughness or slope alone made it lethal, which at these coarse cells and
 //     registered scans is as often the registration's noise as the ground's (the mine's
@@ -107,6 +111,8 @@ class CostToGo final : public ProgressField {
   // The wheels slip at (x_m, y_m): the window's cells within slip_mark_m are marked, from
   // the next plan on, for as long as they stay in the window.
   void mark_slip(double x_m, double y_m) noexcept;
+  // Forgets where the short range saw the ground traversable (the maps are rebuilt).
+  void forget() noexcept { seen_traversable_.forget(); }
   bool slipped_at(double x_m, double y_m) const noexcept;
 
   bool goal_in_window() const noexcept { return goal_in_window_; }
@@ -119,7 +125,8 @@ class CostToGo final : public ProgressField {
   static constexpr int kNearbyCells = 2;         // at() looks this far for a cell the search reached
 
   // Where the short range has seen a cell, its verdict replaces the mid range's; where it
-  // has not, the mid range's steps cost `unknown`.
+  // does not see it now but last saw it traversable, that verdict; where it never has, the
+  // mid range's steps cost `unknown`.
   void overlay(const NearView& near, const CostGrid& costs, const WallGrid& walls, std::uint16_t unknown) noexcept;
   // Whether the long range sees a wall at window cell (u, v).
   bool wall_at(const WallGrid& walls, std::int64_t u, std::int64_t v) const noexcept;
@@ -149,6 +156,10 @@ class CostToGo final : public ProgressField {
   // step from within trusted_m (see the header).
   RollingGrid<std::uint8_t, 2> step_seen_near_;
   RollingGrid<std::uint8_t, 2> slipped_;  // 1 where the wheels slipped
+  // Per cell of the odometry frame, in the window, and axis: the step the short range gave
+  // it when it last saw it traversable; kNotSeen where it has not, or saw it lethal since.
+  static constexpr std::uint16_t kNotSeen = std::numeric_limits<std::uint16_t>::max();
+  RollingGrid<std::array<std::uint16_t, kAxes>, 2> seen_traversable_;
   std::vector<std::uint32_t> distance_;  // per cell, in cost units
   std::vector<std::uint32_t> next_, previous_;  // the bucket lists
   std::vector<std::uint32_t> buckets_;

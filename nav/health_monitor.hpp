@@ -7,7 +7,9 @@
 //   nothing safe — the local planner has found no safe first motion for nothing_safe_s;
 //   no progress  — over the last progress_window_s the robot was told to move at least
 //                  min_commanded_m and moved less than progress_fraction of it (a wheel
-//                  spinning in mud, a track against a rock); or, over the last
+//                  spinning in mud, a track against a rock, dithering in a corner: told
+//                  no less per second than the simulator's judge of stuck, or a robot
+//                  dithering at 0.14 m/s is stuck before it is in trouble); or, over the last
 //                  headway_window_s, it drove at least headway_min_m and ended up less than
 //                  headway_fraction of that from where it began (circling), or ended up
 //                  less than headway_least_m from there however little it drove (standing
@@ -66,7 +68,7 @@ struct HealthMonitorConfig {
   double no_route_s = 3.0;
   double progress_window_s = 3.0;
   double progress_fraction = 0.25;
-  double min_commanded_m = 0.5;
+  double min_commanded_m = 0.3;
   double headway_window_s = 30.0;
   double headway_min_m = 10.0;
   double headway_fraction = 0.2;

@@ -7,7 +7,7 @@ namespace talus::platform::sim {
 
 HealthMonitorTask::HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config,
                                      ShortRangeTask& short_range, MidRangeTask& mid_range, LongRangeTask& long_range,
-                                     LocalPlannerTask& local_planner,
+                                     MidRangePlannerTask& mid_range_planner, LocalPlannerTask& local_planner,
                                      const rt::RecordedChannel<rt::HealthReport>& task_health,
                                      const rt::RecordedChannel<PoseEstimate>& pose,
                                      const rt::RecordedChannel<OdometryHealth>& odometry, bool plans_drive)
@@ -15,6 +15,7 @@ HealthMonitorTask::HealthMonitorTask(rt::Journal& journal, const nav::HealthMoni
       short_range_(short_range),
       mid_range_(mid_range),
       long_range_(long_range),
+      mid_range_planner_(mid_range_planner),
       local_planner_(local_planner),
       task_health_(task_health),
       pose_(pose),
@@ -51,6 +52,7 @@ void HealthMonitorTask::step(const rt::TaskContext& context) {
       short_range_.clear();
       mid_range_.clear();
       long_range_.clear();
+      mid_range_planner_.forget();
       local_planner_.forget();
     }
   }

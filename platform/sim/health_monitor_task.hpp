@@ -27,7 +27,8 @@ class HealthMonitorTask final : public rt::Task {
   static constexpr const char* kName = "health_monitor";
 
   HealthMonitorTask(rt::Journal& journal, const nav::HealthMonitorConfig& config, ShortRangeTask& short_range,
-                    MidRangeTask& mid_range, LongRangeTask& long_range, LocalPlannerTask& local_planner,
+                    MidRangeTask& mid_range, LongRangeTask& long_range, MidRangePlannerTask& mid_range_planner,
+                    LocalPlannerTask& local_planner,
                     const rt::RecordedChannel<rt::HealthReport>& task_health,
                     const rt::RecordedChannel<PoseEstimate>& pose, const rt::RecordedChannel<OdometryHealth>& odometry,
                     bool plans_drive);
@@ -42,6 +43,7 @@ class HealthMonitorTask final : public rt::Task {
   ShortRangeTask& short_range_;
   MidRangeTask& mid_range_;
   LongRangeTask& long_range_;
+  MidRangePlannerTask& mid_range_planner_;
   LocalPlannerTask& local_planner_;
   const rt::RecordedChannel<rt::HealthReport>& task_health_;
   const rt::RecordedChannel<PoseEstimate>& pose_;

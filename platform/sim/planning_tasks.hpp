@@ -42,6 +42,8 @@ class MidRangePlannerTask final : public rt::Task {
                       const LongRangeTask& long_range, const nav::WaypointRoute& route);
   void step(const rt::TaskContext& context) override;
   const nav::CostToGo& cost_to_go() const noexcept { return cost_to_go_; }
+  // Forgets what the short range saw (a recovery rebuilds the maps from fresh scans).
+  void forget() noexcept { cost_to_go_.forget(); }
   // Where the odometry says the wheels slip, the cells round the robot are marked in the
   // cost to go (a non-geometric hazard: nav/cost_to_go.hpp).
   void watch_slip(const rt::RecordedChannel<OdometryHealth>& health, const rt::RecordedChannel<PoseEstimate>& pose) noexcept {

@@ -94,10 +94,11 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   require_one_thread(schedule_, table.file, "short_range", "local_planner");
   require_one_thread(schedule_, table.file, "mid_range", "mid_range_planner");
   require_one_thread(schedule_, table.file, "mid_range_planner", "local_planner");
-  // The health monitor judges each plan on its costmap, and clears the layers it reads.
+  // The health monitor judges each plan on its costmap, and clears the layers it reads
+  // and the planners' memories of them.
   require_chain(schedule_, table.file, "local_planner", HealthMonitorTask::kName);
-  for (const char* layer : {"short_range", "mid_range_scans", "mid_range", "long_range"}) {
-    require_one_thread(schedule_, table.file, layer, HealthMonitorTask::kName);
+  for (const char* cleared : {"short_range", "mid_range_scans", "mid_range", "long_range", "mid_range_planner"}) {
+    require_one_thread(schedule_, table.file, cleared, HealthMonitorTask::kName);
   }
   if (schedule_.tasks[*schedule_.find_task("drive")].group != schedule_.tasks[*schedule_.find_task("can_control")].group) {
     throw ConfigException({{table.file, 0}, "tasks.can_control",
@@ -161,7 +162,8 @@ SimApp::SimApp(const RunHeader& header, rt::Journal& journal, LiveMode mode)
   local_planner_->measure_twist(odometry_->output());
   health_ = std::make_unique<rt::HealthTask>(journal, schedule_, config_.health, nullptr);
   health_monitor_ = std::make_unique<HealthMonitorTask>(journal, parse_recovery_config(navigation.text, navigation.file, robot_),
-                                                        *short_range_, *mid_range_, *long_range_, *local_planner_,
+                                                        *short_range_, *mid_range_, *long_range_, *mid_range_planner_,
+                                                        *local_planner_,
                                                         health_->report(), odometry_->output(), odometry_->health(),
                                                         !scripted_);
   if (robot_.can) health_monitor_->use_drive_state(can_control_->output());

@@ -193,8 +193,8 @@ Costmap near_costmap(std::uint8_t cost, std::uint8_t band) {
 TEST(CostToGo, TheShortRangeJudgesWhatItSees) {
   Field f;
   f.fill(5, -25, 5.5, 25, kCostLethal);  // a step across the way, in the mid range only
-  CostToGo planner(config(), kSide, kRes);
   const auto plan_with = [&](const Costmap& costmap) {
+    CostToGo planner(config(), kSide, kRes);  // fresh: remembering nothing the short range saw
     const CostToGo::NearView near{costmap, 200, 0.1};
     planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
     return planner.at(0.125, 0.125);
@@ -210,6 +210,37 @@ TEST(CostToGo, TheShortRangeJudgesWhatItSees) {
     for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) f.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonNegative});
   }
   EXPECT_GT(plan_with(near_costmap(0, kCostUnknown)), 40.0);
+}
+
+// A gap the robot fits through in a wall the long range sees, closed in the mid range (its
+// coarse footprint): seen traversable by the short range, it stays open once the short
+// range no longer sees it (within its blind radius, say), until the short range sees it
+// lethal, or the maps are cleared, or where the mid range sees a negative.
+TEST(CostToGo, WhatTheShortRangeLastSawTraversableStaysOpenWhenItNoLongerSeesIt) {
+  Field f;
+  f.fill(5, -25, 5.5, 25, kCostLethal);
+  for (auto iy = f.walls.lattice(-25.0); iy < f.walls.lattice(25.0); ++iy) f.walls.at({5, iy}) = CellCost{kCostLethal, kReasonStep};
+  CostToGo planner(config(), kSide, kRes);
+  const auto plan_with = [&](const Costmap& costmap) {
+    const CostToGo::NearView near{costmap, 200, 0.1};
+    planner.plan(f.grid, f.walls, &near, 10.125, 0.125, 0.125, 0.125);
+    return planner.at(0.125, 0.125);
+  };
+  const Costmap unseen = near_costmap(0, kCostUnknown);
+  EXPECT_GT(plan_with(unseen), 40.0);                     // never seen: the wall's, out and round
+  EXPECT_NEAR(plan_with(near_costmap(0, 0)), 10.0, 1e-9);  // seen traversable: through
+  EXPECT_NEAR(plan_with(unseen), 10.0, 1e-9);              // no longer seen: still through
+  EXPECT_GT(plan_with(near_costmap(0, kCostLethal)), 40.0);  // seen lethal since
+  EXPECT_GT(plan_with(unseen), 40.0);                      // unseen again: the wall's
+  plan_with(near_costmap(0, 0));
+  planner.forget();
+  EXPECT_GT(plan_with(unseen), 40.0);  // the maps cleared
+  // The mid range's negatives block whatever the short range made of the ground from afar.
+  EXPECT_NEAR(plan_with(near_costmap(0, 0)), 10.0, 1e-9);
+  for (auto iy = f.grid.lattice(-25.0); iy < f.grid.lattice(25.0); ++iy) {
+    for (auto ix = f.grid.lattice(5.0); ix < f.grid.lattice(5.5); ++ix) f.grid.at({ix, iy}).fill(CellCost{kCostLethal, kReasonNegative});
+  }
+  EXPECT_GT(plan_with(unseen), 40.0);
 }
 
 // A tunnel's wall 1.25 m beside the robot, where the short range's ring has no return

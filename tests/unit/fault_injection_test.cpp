@@ -88,15 +88,15 @@ TEST(FaultInjection, OneOfTwoLidarsSilentTheOtherSeesOn) {
   const std::string s = run_with("one-lidar", "{at_s: 10, fault: lidar_silent, lidar: 1, for_s: 10}", "telemax");
   expect_goal(s);
   EXPECT_EQ(summary_number(s, "blind_episodes"), 0.0) << s;
-  // Two lidars over the 38.9 s run make 777 scans; the front one missed 10 s of them.
-  EXPECT_EQ(summary_number(s, "lidar_scans"), 677.0) << s;
+  // Two lidars over the 39.3 s run make 785 scans; the front one missed 10 s of them.
+  EXPECT_EQ(summary_number(s, "lidar_scans"), 685.0) << s;
 }
 
 TEST(FaultInjection, AllLidarsSilentBrieflyTheRobotWaitsAndGoesOn) {
   const std::string s = run_with("lidars-brief", "{at_s: 10, fault: lidars_silent, for_s: 3}");
   expect_goal(s);
   EXPECT_EQ(summary_number(s, "blind_episodes"), 1.0) << s;
-  EXPECT_EQ(summary_number(s, "sim_time_s"), 45.65) << s;  // 42.77 s without the fault
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 45.6) << s;  // 43.23 s without the fault
 }
 
 TEST(FaultInjection, AllLidarsSilentForGoodTheRobotStopsSafelyBlindTenSecondsOn) {
@@ -171,7 +171,7 @@ TEST(FaultInjection, ATaskOverrunsItsBudgetItIsCountedAndTheScheduleHolds) {
   const std::string s = run_with("overrun", "{at_s: 10, fault: task_overrun, task: local_planner, us: 30000, for_s: 20}");
   expect_goal(s);
   EXPECT_GE(summary_number(s, "overruns"), 200.0) << s;  // every one of its 200 instances in the 20 s
-  EXPECT_EQ(summary_number(s, "sim_time_s"), 42.77) << s;  // as without the fault
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 43.23) << s;  // as without the fault
 }
 
 // In real time the same fault, made longer than the task's period, is a missed deadline in
@@ -200,15 +200,14 @@ TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {
   const std::string s = run_with("mud", "{at_s: 10, fault: mud, radius_m: 3, slip: 0.8, sink_mps: 0.03}");
   expect_whole_and_safe(s);
   EXPECT_TRUE(has(s, "\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]")) << s;
-  // The first backtrack gets it going, not out: no progress again, and the rest of the
-  // ladder fails.
-  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 0}")) << s;
+  // One trouble, and every behaviour of its ladder fails in the mud.
+  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 0}")) << s;
   EXPECT_TRUE(has(s, "\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 1}"))
       << s;
-  EXPECT_EQ(summary_number(s, "recoveries_succeeded"), 1.0) << s;
-  EXPECT_EQ(summary_number(s, "recoveries_failed"), 3.0) << s;
+  EXPECT_EQ(summary_number(s, "recoveries_succeeded"), 0.0) << s;
+  EXPECT_EQ(summary_number(s, "recoveries_failed"), 4.0) << s;
   EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"every recovery tried\"")) << s;
-  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.7) << s;
+  EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.5) << s;
 }
 
 }  // namespace

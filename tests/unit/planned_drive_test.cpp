@@ -114,7 +114,7 @@ TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
   EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
   EXPECT_NE(summary.find("\"wheel_inertial\": [\"inconsistent\", \"wheel_slip\"]"), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "slip_marks"), 56.0) << summary;
+  EXPECT_EQ(summary_number(summary, "slip_marks"), 55.0) << summary;
   EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 0}"), std::string::npos)
       << summary;
   EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 1, \"wall_follow\": 0}"),
@@ -123,25 +123,25 @@ TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
-// Up a ramp within the Husky's tilt limit but within the monitor's margin of it. Each time
-// it leans more than 20 degrees it backs down the trail it came by; the third time there
-// (the tip-over ladder is two backtracks) it stops safely rather than try again. Between
-// the leans it twice makes no progress at the ramp's foot and backs off. The simulator's
-// tilt peaks at 24.24 degrees, a plan before the monitor sees it: at 10 Hz the margin
-// ends the attempts; it cannot take back the first lean.
-TEST(PlannedDrive, LeaningWithinItsTiltMarginTheHuskyBacksDownAndStopsSafely) {
+// Up a ramp within the Husky's tilt limit but within the monitor's margin of it. The one
+// time it leans more than 20 degrees (23.93 at the peak, a plan before the monitor sees
+// it: at 10 Hz the margin cannot take back the first lean) it backs down the trail it came
+// by; twice besides it makes no progress at the ramp's foot and backs off, and it never
+// leans that far again until the 90 s limit. (A spent tip-over ladder's safe stop:
+// health_monitor_test.)
+TEST(PlannedDrive, LeaningWithinItsTiltMarginTheHuskyBacksDownAndNeverTips) {
   const std::string dir = fresh_dir("planned-lean-ramp");
   ASSERT_EQ(record_sim(dir, test_world("lean_ramp"), "husky", 0, std::nullopt, true, "", "planned"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
-  EXPECT_LT(summary_number(summary, "max_tilt_deg"), 25.0) << summary;
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 3}"),
+  EXPECT_EQ(summary_number(summary, "max_tilt_deg"), 23.93) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 1}"),
             std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 4, \"max_clearance\": 0, \"wall_follow\": 0}"),
+  EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 3, \"max_clearance\": 0, \"wall_follow\": 0}"),
             std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 4.0) << summary;
-  EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 89.7) << summary;
+  EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 3.0) << summary;
+  EXPECT_NE(summary.find("\"safe_stop\": false"), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "sim_time_s"), 90.0) << summary;
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
