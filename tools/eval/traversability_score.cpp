@@ -31,12 +31,11 @@ ScoredTruth::ScoredTruth(const platform::sim::HazardMap& hazards)
 }
 
 std::optional<ScoredTruth::Cell> ScoredTruth::at(double x_m, double y_m) const noexcept {
-  const platform::sim::HazardMap& map = hazards_;
-  const double fx = (x_m - map.origin_x_m) / map.resolution_m;
-  const double fy = (y_m - map.origin_y_m) / map.resolution_m;
-  if (!(fx >= 0 && fy >= 0 && fx < map.cells_x && fy < map.cells_y)) return std::nullopt;
-  const std::size_t i = static_cast<std::size_t>(fy) * map.cells_x + static_cast<std::size_t>(fx);
-  return Cell{map.cells[i], boundary_[i], i};
+  const double fx = (x_m - hazards_.origin_x_m) / hazards_.resolution_m;
+  const double fy = (y_m - hazards_.origin_y_m) / hazards_.resolution_m;
+  if (!(fx >= 0 && fy >= 0 && fx < hazards_.cells_x && fy < hazards_.cells_y)) return std::nullopt;
+  const std::size_t i = static_cast<std::size_t>(fy) * hazards_.cells_x + static_cast<std::size_t>(fx);
+  return Cell{hazards_.cells[i], boundary_[i], i};
 }
 
 void ScoredTruth::add_returns(std::span<const nav::LabelledPoint> points, const platform::sim::TruePose& truth,

@@ -56,7 +56,9 @@ class HazardEvaluator {
     ph_ = ny_ + 2 * margin_;
     pool();
     footprints();
-    scratch_.reserve(offsets_[0].size());
+    std::size_t largest = 0;  // the footprints' cells differ with the orientation
+    for (const std::vector<Offset>& footprint : offsets_) largest = std::max(largest, footprint.size());
+    scratch_.reserve(largest);
   }
 
   HazardMap run() const {
