@@ -56,9 +56,10 @@
 // the last command let the plans turn on the spot, the other way each plan, while the
 // tracks still carried the robot on at 0.7 m/s — into a wall (the mine, the Telemax).
 //
-// When no first motion is safe the plan says so — kNothingSafe, the robot stops — and so
-// it does when the robot's own place has no way to the goal (kNoRoute): reasons the
-// health monitor sees. Sized at construction; select() allocates nothing.
+// When no first motion is safe the plan says so — kNothingSafe: the robot brakes along the
+// last moving plan's path (primitive_tracker.hpp) — and so it does when the robot's own
+// place has no way to the goal (kNoRoute): reasons the health monitor sees. Sized at
+// construction; select() allocates nothing.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,6 @@
 #include "nav/primitive_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,9 +12,32 @@ constexpr double kSearchStepS = 0.05;
 constexpr double kHeadingWeightM = 0.3;
 }  // namespace
 
-Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std::int64_t now_ns) const noexcept {
+Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std::int64_t now_ns) noexcept {
   const double age_s = static_cast<double>(now_ns - plan.stamp_ns) * 1e-9;
-  if (plan.status != LocalPlanStatus::kMoving || !(age_s <= config_.max_age_s)) return {};
+  if (plan.status == LocalPlanStatus::kMoving && age_s <= config_.max_age_s) {
+    last_moving_ = plan;
+    braking_ = false;
+    return track(plan, pose, 1.0);
+  }
+  if (last_moving_.status != LocalPlanStatus::kMoving) return {};
+  if (!braking_) {
+    // The robot is within the first motion: the plans come faster than it lasts.
+    const MotionPrimitiveConfig& limits = library_.config();
+    const Twist2D& u = library_.first(last_moving_.first).twist;
+    braking_ = true;
+    braking_since_ns_ = now_ns;
+    braking_s_ = std::max({std::abs(u.speed_mps) / limits.max_accel_mps2, std::abs(u.lateral_mps) / limits.max_accel_mps2,
+                           std::abs(u.yaw_rate_radps) / limits.max_yaw_accel_radps2});
+  }
+  const double left = 1 - static_cast<double>(now_ns - braking_since_ns_) * 1e-9 / braking_s_;
+  if (!(left > 0)) {
+    last_moving_ = {};  // at rest
+    return {};
+  }
+  return track(last_moving_, pose, left);
+}
+
+Twist2D PrimitiveTracker::track(const LocalPlan& plan, const Pose2D& pose, double scale) const noexcept {
   const std::size_t f = plan.first, k = plan.continuation;
   // The robot in the primitive's frame.
   Pose2D robot = relative(plan.origin, pose);
@@ -31,7 +55,8 @@ Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std
     }
   }
   const Pose2D r = library_.pose_at(f, k, best_t);
-  const Twist2D& u = library_.twist_at(f, k, best_t);
+  const Twist2D& planned = library_.twist_at(f, k, best_t);
+  const Twist2D u{scale * planned.speed_mps, scale * planned.lateral_mps, scale * planned.yaw_rate_radps};
   // Errors in the robot's frame.
   const double cy = std::cos(robot.yaw_rad), sy = std::sin(robot.yaw_rad);
   const double ex = cy * (r.x_m - robot.x_m) + sy * (r.y_m - robot.y_m);

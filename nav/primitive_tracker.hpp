@@ -7,7 +7,17 @@
 //   v = v_r cos(e_yaw) + k_along e_x,   ω = ω_r + v_r (k_cross e_y + k_yaw sin e_yaw) + k_turn sin e_yaw,
 // with the errors in the robot's frame; a legged robot also corrects sideways,
 // vy = vy_r + k_cross_lateral e_y. k_turn, with no speed in it, holds the heading of a turn
-// on the spot. No plan, a plan that is not moving, or one older than max_age_s: stop.
+// on the spot.
+//
+// A plan that is not moving — nothing safe, no route, held — or one older than max_age_s
+// brakes the robot along the last moving plan's path: its reference twist ramped down to
+// rest, every axis together, in the time the platform needs to shed the fastest of them at
+// its accelerations. Together, so that the curvature is held and the robot stays on a path
+// the planner judged safe. Braking each axis on its own (a zero command through the twist
+// limiter) stops a turn sooner than the run: from a turn the robot brakes straight on, off
+// that path, toward what the turn kept it from (a stop at speed in the mine's 1.1 m
+// passage ran the Telemax 0.9 m on, into a corner). With no moving plan to brake along,
+// the command is to stand.
 #include <cstdint>
 
 #include "nav/local_planner.hpp"
@@ -32,11 +42,18 @@ class PrimitiveTracker {
       : library_(library), config_(config) {}
 
   // The command at `now_ns` for a robot at `pose` (odometry frame) following `plan`.
-  Twist2D command(const LocalPlan& plan, const Pose2D& pose, std::int64_t now_ns) const noexcept;
+  Twist2D command(const LocalPlan& plan, const Pose2D& pose, std::int64_t now_ns) noexcept;
 
  private:
+  // Tracking `plan`'s path with its reference twist scaled by `scale` (1: as planned).
+  Twist2D track(const LocalPlan& plan, const Pose2D& pose, double scale) const noexcept;
+
   const MotionPrimitiveLibrary& library_;
   PrimitiveTrackerConfig config_;
+  LocalPlan last_moving_;  // kNoRoute until a moving plan comes, and once braked to rest
+  bool braking_ = false;
+  std::int64_t braking_since_ns_ = 0;
+  double braking_s_ = 0;  // from the reference twist to rest
 };
 
 }  // namespace talus::nav

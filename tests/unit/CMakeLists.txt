@@ -34,6 +34,7 @@ talus_test(drivers_allocation_test SOURCES drivers_allocation_test.cpp LIBS talu
 talus_test(route_follower_test SOURCES route_follower_test.cpp LIBS talus_nav)
 talus_test(motion_primitives_test SOURCES motion_primitives_test.cpp LIBS talus_nav)
 talus_test(cost_to_go_test SOURCES cost_to_go_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
+talus_test(primitive_tracker_test SOURCES primitive_tracker_test.cpp LIBS talus_nav)
 talus_test(local_planner_test SOURCES local_planner_test.cpp LIBS talus_nav talus_rt ${TALUS_MALLOC_INTERPOSER})
 talus_test(recovery_test SOURCES recovery_test.cpp LIBS talus_nav)
 talus_test(odometry_mux_test SOURCES odometry_mux_test.cpp LIBS talus_nav)

@@ -96,7 +96,7 @@ TEST(FaultInjection, AllLidarsSilentBrieflyTheRobotWaitsAndGoesOn) {
   const std::string s = run_with("lidars-brief", "{at_s: 10, fault: lidars_silent, for_s: 3}");
   expect_goal(s);
   EXPECT_EQ(summary_number(s, "blind_episodes"), 1.0) << s;
-  EXPECT_EQ(summary_number(s, "sim_time_s"), 45.6) << s;  // 43.23 s without the fault
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 45.78) << s;  // 43.23 s without the fault
 }
 
 TEST(FaultInjection, AllLidarsSilentForGoodTheRobotStopsSafelyBlindTenSecondsOn) {

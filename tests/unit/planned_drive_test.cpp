@@ -97,8 +97,8 @@ TEST(PlannedDrive, BoxedInTheHuskyClimbsTheNoRouteLadderAndStopsSafely) {
   EXPECT_EQ(summary_number(summary, "recoveries_failed"), 1.0) << summary;
   EXPECT_NE(summary.find("\"safe_stop\": true"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 25.9) << summary;
-  EXPECT_LT(summary_number(summary, "sim_time_s"), 26.5) << summary;  // over at rest, not at the 120 s limit
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 29.0) << summary;
+  EXPECT_LT(summary_number(summary, "sim_time_s"), 29.5) << summary;  // over at rest, not at the 120 s limit
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "heap_allocations_after_init"), 0.0) << summary;
 }
