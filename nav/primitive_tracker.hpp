@@ -15,9 +15,9 @@
 // its accelerations. Together, so that the curvature is held and the robot stays on a path
 // the planner judged safe. Braking each axis on its own (a zero command through the twist
 // limiter) stops a turn sooner than the run: from a turn the robot brakes straight on, off
-// that path, toward what the turn kept it from (a stop at speed in the mine's 1.1 m
-// passage ran the Telemax 0.9 m on, into a corner). With no moving plan to brake along,
-// the command is to stand.
+// that path, toward what the turn kept it from. (A stop so at speed ran the Telemax 0.9 m
+// on, into a corner of the mine's 1.1 m passage; braking along the path, the same run no
+// longer met it.) With no moving plan to brake along, the command is to stand.
 #include <cstdint>
 
 #include "nav/local_planner.hpp"
