@@ -21,15 +21,15 @@ Twist2D PrimitiveTracker::command(const LocalPlan& plan, const Pose2D& pose, std
   }
   if (last_moving_.status != LocalPlanStatus::kMoving) return {};
   if (!braking_) {
-    // The robot is within the first motion: the plans come faster than it lasts.
-    const MotionPrimitiveConfig& limits = library_.config();
-    const Twist2D& u = library_.first(last_moving_.first).twist;
     braking_ = true;
     braking_since_ns_ = now_ns;
-    braking_s_ = std::max({std::abs(u.speed_mps) / limits.max_accel_mps2, std::abs(u.lateral_mps) / limits.max_accel_mps2,
-                           std::abs(u.yaw_rate_radps) / limits.max_yaw_accel_radps2});
   }
-  const double left = 1 - static_cast<double>(now_ns - braking_since_ns_) * 1e-9 / braking_s_;
+  // The robot is within the first motion: the plans come faster than it lasts.
+  const MotionPrimitiveConfig& limits = library_.config();
+  const Twist2D& u = library_.first(last_moving_.first).twist;
+  const double braking_s = std::max({std::abs(u.speed_mps) / limits.max_accel_mps2, std::abs(u.lateral_mps) / limits.max_accel_mps2,
+                                     std::abs(u.yaw_rate_radps) / limits.max_yaw_accel_radps2});
+  const double left = 1 - static_cast<double>(now_ns - braking_since_ns_) * 1e-9 / braking_s;
   if (!(left > 0)) {
     last_moving_ = {};  // at rest
     return {};

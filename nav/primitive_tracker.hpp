@@ -53,7 +53,6 @@ class PrimitiveTracker {
   LocalPlan last_moving_;  // kNoRoute until a moving plan comes, and once braked to rest
   bool braking_ = false;
   std::int64_t braking_since_ns_ = 0;
-  double braking_s_ = 0;  // from the reference twist to rest
 };
 
 }  // namespace talus::nav
