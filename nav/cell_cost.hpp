@@ -19,6 +19,9 @@ enum Reason : std::uint8_t {
   kReasonNegative = 1 << 2,   // too little ground under the footprint: a hole, a drop, a shadow
   kReasonRoughness = 1 << 3,  // the ground under the footprint is far from a plane
   kReasonUnknown = 1 << 4,    // no ground seen there at all
+  // Why an unknown cell was not seen (sight_lines.hpp):
+  kReasonInView = 1 << 5,      // level ground there lay in a lidar's view, and none came back: a drop, a hole
+  kReasonBelowBeams = 1 << 6,  // level ground there lay below the lowest beams of a tilted body: past a crest
 };
 
 struct CellCost {

@@ -25,6 +25,11 @@ constexpr double kRememberReaches = 2.0;
 // is the ground under the robot.
 constexpr unsigned kEveryHeading = (1u << kHeadings) - 1;
 
+// last_seen_'s bits past the headings': a cell unseen where level ground would have lain
+// below the beams of a tilted body (past a crest), and one unseen where it lay in view —
+// evidence of a drop, which stands until the cell is seen, whatever tilts the body later.
+constexpr std::uint32_t kBelowBeamsBit = 1u << (2 * kHeadings), kInViewBit = kBelowBeamsBit << 1;
+
 // remembered_'s values.
 constexpr std::uint8_t kForgotten = 0, kGround = 1, kObstacle = 2, kSureGround = 3;
 
@@ -162,12 +167,16 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
       const double y = (static_cast<double>(cell / side) + 0.5) * res - half;
       const double ox = costmap.pose.x_m + c * x - s * y, oy = costmap.pose.y_m + s * x + c * y;
       // What the short range sees now goes into its memory; what it does not, comes out.
-      std::uint16_t& last = last_seen_.at({last_seen_.lattice(ox), last_seen_.lattice(oy)});
+      std::uint32_t& last = last_seen_.at({last_seen_.lattice(ox), last_seen_.lattice(oy)});
       for (std::size_t h = 0; h < kHeadings; ++h) {
-        const unsigned lethal_bit = 1u << ((h + turn) % kHeadings), free_bit = lethal_bit << kHeadings;
-        if (headings[h].cost == kCostLethal) last = static_cast<std::uint16_t>((last | lethal_bit) & ~free_bit);
-        else if (headings[h].cost != kCostUnknown) last = static_cast<std::uint16_t>((last | free_bit) & ~lethal_bit);
+        const std::uint32_t lethal_bit = 1u << ((h + turn) % kHeadings), free_bit = lethal_bit << kHeadings;
+        if (headings[h].cost == kCostLethal) last = (last | lethal_bit) & ~free_bit;
+        else if (headings[h].cost != kCostUnknown) last = (last | free_bit) & ~lethal_bit;
       }
+      const std::uint8_t why = headings[0].reasons;  // an unseen cell's, the same at every heading
+      if (!unseen) last &= ~(kInViewBit | kBelowBeamsBit);
+      else if ((why & kReasonInView) != 0) last = (last | kInViewBit) & ~kBelowBeamsBit;
+      else if ((why & kReasonBelowBeams) != 0 && (last & kInViewBit) == 0) last |= kBelowBeamsBit;
       if (partly_unseen && reach_[cell] != 0) {
         // Where the mid range, which keeps what the robot saw coming, has ground for the
         // footprint at that heading (its headings are the odometry frame's).
@@ -184,10 +193,10 @@ void LocalPlanner::prepare(const Costmap& costmap, const CostToGo::CostGrid& mid
           if ((last & kEveryHeading) == kEveryHeading) {
             remembered[h] = kObstacle;
             lethal = true;
-          } else if ((last >> kHeadings) == kEveryHeading || underneath_[cell] != 0) {
+          } else if (((last >> kHeadings) & kEveryHeading) == kEveryHeading || underneath_[cell] != 0) {
             remembered[h] = kSureGround;
           } else if ((last >> (at + kHeadings)) & 1u || then <= kCostMaxTraversable ||
-                     (then == kCostUnknown && (beside || start_area))) {
+                     (then == kCostUnknown && (beside || start_area)) || (last & kBelowBeamsBit) != 0) {
             remembered[h] = kGround;
           }
           any_remembered = any_remembered || remembered[h] != kForgotten;

@@ -10,7 +10,9 @@
 //     layer (the last scans registered, and what it saw before) has traversable ground
 //     there at that heading or at both neighbouring ones, or it lies within
 //     unknown_free_radius_m of where the robot started (ground the lidar could not see
-//     from there, which the robot was set down on) — costs what the risk posture says,
+//     from there, which the robot was set down on), or it lay below the beams of a body
+//     tilted up and never in view unseen (past a crest, sight_lines.hpp: the lidar did not
+//     look there, so its silence is no drop) — costs what the risk posture says,
 //     unknown_cost (254: never enter one). The short range's ring is a second long, too
 //     short to remember the ground just ahead at walking speed, and a single scan leaves
 //     gaps between its rings;
@@ -147,7 +149,7 @@ class LocalPlanner {
   // h set where heading h (the odometry frame's) was lethal, bit 8 + h where it was
   // traversable. The ring forgets in a second what a robot passes in several: a pole, or
   // the ground between poles, that drops into the lidars' blind radius.
-  RollingGrid<std::uint16_t, 2> last_seen_;
+  RollingGrid<std::uint32_t, 2> last_seen_;
   Pose2D start_;  // the first costmap's pose (prepare() takes it)
   bool has_start_ = false;
 };

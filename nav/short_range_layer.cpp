@@ -10,10 +10,23 @@ CellCost Costmap::worst(std::size_t cell) const noexcept {
   return worst_of(std::span<const CellCost>(cells).subspan(cell * kHeadings, kHeadings));
 }
 
+namespace {
+
+SightConfig sight_config(const ShortRangeConfig& config) {
+  SightConfig sight;
+  sight.lidars = config.lidars;
+  sight.cells_per_side = config.settling.cells_per_side;
+  sight.resolution_m = config.settling.resolution_m;
+  return sight;
+}
+
+}  // namespace
+
 ShortRangeLayer::ShortRangeLayer(const ShortRangeConfig& config)
     : config_(config),
       segmentation_(config.segmentation),
       settler_(config.settling),
+      sight_(sight_config(config)),
       shifted_(config.segmentation.max_points),
       labels_(config.segmentation.max_points),
       labelled_(config.segmentation.max_points),
@@ -77,9 +90,21 @@ void ShortRangeLayer::fuse() noexcept {
   count_cells(fused_);
 }
 
+void ShortRangeLayer::tell_why_unseen(Costmap& costmap) const noexcept {
+  const std::size_t cells = costmap.cells.size() / kHeadings;
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    CellCost* headings = &costmap.cells[cell * kHeadings];
+    if (!std::all_of(headings, headings + kHeadings, [](const CellCost& c) { return c.cost == kCostUnknown; })) continue;
+    const Sight sight = sight_.at(cell);
+    const std::uint8_t why = sight == Sight::kInView ? kReasonInView : sight == Sight::kBelowBeams ? kReasonBelowBeams : 0;
+    for (std::size_t h = 0; h < kHeadings; ++h) headings[h].reasons = static_cast<std::uint8_t>(headings[h].reasons | why);
+  }
+}
+
 void ShortRangeLayer::settle_into_ring(const CostmapPose& pose) noexcept {
   Costmap& costmap = ring_[next_];
   settler_.settle_all(costmap.cells);
+  if (sight_.any_lidar()) tell_why_unseen(costmap);
   costmap.pose = pose;
   costmap.sequence = sequence_++;
   count_cells(costmap);

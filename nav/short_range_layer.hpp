@@ -10,8 +10,9 @@
 // the newest costmap of the ring that saw it, found through the odometry between them.
 //
 // Points come in the gravity-aligned robot frame: x forward, z up, origin on the ground
-// below the base (the base frame levelled by the odometry's roll and pitch). Sized at
-// construction: an update allocates nothing.
+// below the base (the base frame levelled by the odometry's roll and pitch). A cell unseen
+// at every heading carries why, where the lidars' sight lines tell (sight_lines.hpp). Sized
+// at construction: an update allocates nothing.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "nav/ground_segmentation.hpp"
 #include "nav/labelled_point.hpp"
 #include "nav/settling.hpp"
+#include "nav/sight_lines.hpp"
 
 namespace talus::nav {
 
@@ -30,12 +32,14 @@ struct ShortRangeConfig {
   SettlingConfig settling;
   double sensor_x_m = 0, sensor_y_m = 0;  // the lidar in the robot frame: centre of the segments
   std::size_t ring = 10;                  // instantaneous costmaps kept (a second at 10 Hz)
+  std::vector<MountedLidar> lidars;         // to tell why a cell went unseen; none: nothing said
 };
 
 struct CostmapPose {
   double x_m = 0, y_m = 0, yaw_rad = 0;  // the robot in the odometry frame when it was taken
   std::int64_t stamp_ns = 0;
   double z_m = 0;  // the robot frame's origin, for the layers that register scans in 3D
+  double roll_rad = 0, pitch_rad = 0;  // the base's attitude, which the robot frame is levelled by
 };
 
 // One instantaneous costmap: cells_per_side^2 cells at every heading, centred on the robot.
@@ -77,11 +81,14 @@ class ShortRangeLayer {
     float x_m, y_m, z_m;
   };
   void settle_into_ring(const CostmapPose& pose) noexcept;
+  // Marks each cell unseen at every heading with why, as the sight lines tell.
+  void tell_why_unseen(Costmap& costmap) const noexcept;
   void fuse() noexcept;
 
   ShortRangeConfig config_;
   GroundSegmentation segmentation_;
   Settler settler_;
+  SightLines sight_;
   std::vector<Shifted> shifted_;  // the scan about the lidar, for the segments
   std::vector<GroundLabel> labels_;
   std::vector<LabelledPoint> labelled_;
@@ -113,6 +120,7 @@ void ShortRangeLayer::update(std::span<const P> points, const CostmapPose& pose)
     labelled_[i] = {points[i].x_m, points[i].y_m, points[i].z_m, height, labels_[i]};
   }
   labelled_count_ = n;
+  sight_.look(labelled(), pose.roll_rad, pose.pitch_rad);
   settler_.build();
   settle_into_ring(pose);
 }

@@ -88,6 +88,9 @@ BENCHMARK(BM_SettleShortRange)->Arg(16)->Arg(128)->Unit(benchmark::kMillisecond)
 ShortRangeConfig short_range_config() {
   ShortRangeConfig config;
   config.segmentation.sensor_height_m = 0.7;
+  MountedLidar lidar;  // the scan's: 0.7 m up, beams 15° either side, for where it looked
+  lidar.z_m = 0.7;
+  config.lidars = {lidar};
   return config;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <span>
 
 #include "platform/config/config_reader.hpp"
 
@@ -93,6 +95,14 @@ nav::ShortRangeConfig parse_short_range_config(const std::string& text, const st
   c.segmentation.step_height_m = robot.max_step_m;
   c.sensor_x_m = lidar.x_m;
   c.sensor_y_m = lidar.y_m;
+  for (const LidarMount& mount : robot.lidars) {
+    if (mount.model.lasers == 0) continue;
+    const drivers::Pose3 at = mount.base_from_sensor.to_pose();
+    const auto beams = std::span(mount.model.elevation_deg).first(mount.model.lasers);
+    const auto [lowest_deg, highest_deg] = std::minmax_element(beams.begin(), beams.end());
+    c.lidars.push_back({at.x_m, at.y_m, at.z_m, at.roll_rad, at.pitch_rad, at.yaw_rad,
+                        *lowest_deg * std::numbers::pi / 180, *highest_deg * std::numbers::pi / 180});
+  }
   return c;
 }
 

@@ -41,7 +41,8 @@ void ShortRangeTask::step(const rt::TaskContext& context) {
       unused_[unit] = scan->sequence + 1;
     }
     layer_.update(std::span<const Point>(points_.data(), n),
-                  {at_newest.x_m, at_newest.y_m, at_newest.yaw_rad, newest->end_time_ns});
+                  {at_newest.x_m, at_newest.y_m, at_newest.yaw_rad, newest->end_time_ns, 0, at_newest.roll_rad,
+                   at_newest.pitch_rad});
     const nav::Costmap& costmap = layer_.fused();
     summary_ = {summary_.updates + 1, layer_.points_left_out(), newest->end_time_ns, static_cast<std::uint32_t>(n),
                 costmap.lethal, costmap.unknown, costmap.traversable};

@@ -350,6 +350,59 @@ TEST(LocalPlanner, KeepsOffTheRimOfGroundItShouldHaveSeen) {
   }
 }
 
+// Unseen cells of [x0, x1) x [y0, y1) told why (sight_lines.hpp).
+void explain(Costmap& c, double x0, double y0, double x1, double y1, std::uint8_t why) {
+  for (std::size_t cy = 0; cy < kSide; ++cy) {
+    for (std::size_t cx = 0; cx < kSide; ++cx) {
+      const double x = (static_cast<double>(cx) + 0.5) * kRes - 10, y = (static_cast<double>(cy) + 0.5) * kRes - 10;
+      if (x < x0 || x >= x1 || y < y0 || y >= y1) continue;
+      for (std::size_t h = 0; h < kHeadings; ++h) {
+        CellCost& cell = c.cells[(cy * kSide + cx) * kHeadings + h];
+        if (cell.cost == kCostUnknown) cell.reasons = static_cast<std::uint8_t>(cell.reasons | why);
+      }
+    }
+  }
+}
+
+// Past a crest, no return from x = 2 to 2.6 m, as at a ditch, and the mid range saw nothing
+// there either (KeepsOffTheRimOfGroundItShouldHaveSeen); the lowest beam meets the landing
+// beyond. But the ground lay below the beams of a body pitched up the ramp: no evidence of
+// a drop, so it is unknown ground, crossed at the risk posture's cost. Had the lidar looked there before, with nothing coming back, it
+// stays a drop however the body tilts later.
+TEST(LocalPlanner, GroundBelowTheBeamsPastACrestIsNoDrop) {
+  ToGo to_go(8.125, 0.125);
+  for (auto iy = to_go.grid.lattice(-10.0); iy < to_go.grid.lattice(10.0); ++iy) {
+    for (auto ix = to_go.grid.lattice(2.0); ix < to_go.grid.lattice(2.6); ++ix) to_go.grid.at({ix, iy}).fill(CellCost{});
+  }
+  // Under way, the start out of reach; from 3 m back the stretch was hidden by the ramp.
+  const CostmapPose back{-3.0, 0.125, 0, 0, 0};
+  Costmap below_the_crest = costmap(0, back);
+  fill(below_the_crest, 5.0, -10, 5.6, 10, kCostUnknown);
+  Costmap crest = costmap(0, kOnACentre);
+  fill(crest, 2.0, -10, 2.6, 10, kCostUnknown);
+  explain(crest, 2.0, -10, 2.6, 10, kReasonBelowBeams);
+  Planner p;
+  p.planner.select(below_the_crest, to_go.grid, to_go.planner, {1.0, 0, 0});
+  const LocalPlan over = p.planner.select(crest, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(over.status, LocalPlanStatus::kMoving);
+  EXPECT_DOUBLE_EQ(over.twist.speed_mps, 1.0);
+  EXPECT_DOUBLE_EQ(over.twist.yaw_rate_radps, 0.0);
+  EXPECT_DOUBLE_EQ(p.library.end(over.first, over.continuation).x_m, 3.0);  // over it
+
+  Planner q;
+  q.planner.select(below_the_crest, to_go.grid, to_go.planner, {1.0, 0, 0});
+  Costmap drop = costmap(0, kOnACentre);
+  fill(drop, 2.0, -10, 2.6, 10, kCostUnknown);
+  explain(drop, 2.0, -10, 2.6, 10, kReasonInView);
+  q.planner.select(drop, to_go.grid, to_go.planner, {1.0, 0, 0});
+  const LocalPlan held = q.planner.select(crest, to_go.grid, to_go.planner, {1.0, 0, 0});
+  ASSERT_EQ(held.status, LocalPlanStatus::kMoving);
+  EXPECT_LT(q.library.end(held.first, held.continuation).x_m, 2.0);
+  for (double t = 0; t <= q.library.duration_s(held.first, held.continuation); t += 0.02) {
+    EXPECT_LT(q.library.pose_at(held.first, held.continuation, t).x_m, 2.0) << "t " << t;
+  }
+}
+
 TEST(LocalPlanner, GoalBehindTurnsTowardIt) {
   Planner p;
   const ToGo to_go(-8, 0);

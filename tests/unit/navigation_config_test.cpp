@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <string>
 
 #include "platform/config/config_reader.hpp"
@@ -33,6 +34,12 @@ TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
   EXPECT_NEAR(short_range.settling.clearance_m + short_range.settling.body_height_m, lidar_m + 0.04, 1e-12);
   EXPECT_EQ(short_range.settling.support_parts, 2u);  // quarters
   EXPECT_DOUBLE_EQ(short_range.segmentation.max_slope, 0.30);
+  // Where the lidars look from: the Husky's one VLP-16, level, its beams 15° either side.
+  ASSERT_EQ(short_range.lidars.size(), 1u);
+  EXPECT_DOUBLE_EQ(short_range.lidars[0].z_m, lidar_m);
+  EXPECT_DOUBLE_EQ(short_range.lidars[0].pitch_rad, 0.0);
+  EXPECT_NEAR(short_range.lidars[0].lowest_rad, -15 * std::numbers::pi / 180, 1e-9);
+  EXPECT_NEAR(short_range.lidars[0].highest_rad, 15 * std::numbers::pi / 180, 1e-9);
 
   const nav::MidRangeConfig mid = parse_mid_range_config(text, kFile, robot);
   EXPECT_EQ(mid.settling.cells_per_side, 334u);
@@ -47,6 +54,18 @@ TEST(NavigationConfig, TheShippedFileGivesEachLayerItsGrid) {
   EXPECT_EQ(far.cells_per_side, 256u);
   EXPECT_EQ(far.cells_high, 32u);
   EXPECT_EQ(far.merge_after_voxels, 2u);
+}
+
+// The Telemax's second lidar looks 20° down from its mount: the sight lines know both.
+TEST(NavigationConfig, EveryLidarsMountGoesToTheSightLines) {
+  const std::string text = read_config_text(kFile);
+  const RobotConfig telemax =
+      parse_robot_config(read_robot_files(std::string(TALUS_SOURCE_DIR) + "/config/robots/telemax.yaml"));
+  const nav::ShortRangeConfig short_range = parse_short_range_config(text, kFile, telemax);
+  ASSERT_EQ(short_range.lidars.size(), 2u);
+  EXPECT_DOUBLE_EQ(short_range.lidars[0].pitch_rad, 0.0);
+  EXPECT_NEAR(short_range.lidars[1].pitch_rad, 20 * std::numbers::pi / 180, 1e-6);
+  EXPECT_NEAR(short_range.lidars[1].x_m, 0.50, 1e-9);
 }
 
 TEST(NavigationConfig, ABadValueNamesFileLineAndKey) {
