@@ -45,11 +45,10 @@ struct SightConfig {
   std::vector<MountedLidar> lidars;
   std::size_t cells_per_side = 200;  // the short range's grid, centred on the base
   double resolution_m = 0.1;
-  std::size_t sectors = 720;         // of azimuth about each lidar
+  std::size_t sectors = 720;         // of azimuth about each lidar (at most 65,536)
   double bin_m = 0.1;                // of range: what the horizon resolves
-  // A line this close to the beams' edge is neither in view nor below them (the last ground
-  // seen before a crest is a ring short of its top), and one this close above a return is
-  // not behind it.
+  // A line this close to the beams' edge is neither in view nor below them, and one this
+  // close above a return is not behind it.
   double tolerance_rad = 0.01;
   // In view needs a line at least this steep: at grazing angles the last ground seen is a
   // ring short of a crest's top, and the ground past it hidden by the part between.
