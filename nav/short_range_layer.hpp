@@ -32,7 +32,7 @@ struct ShortRangeConfig {
   SettlingConfig settling;
   double sensor_x_m = 0, sensor_y_m = 0;  // the lidar in the robot frame: centre of the segments
   std::size_t ring = 10;                  // instantaneous costmaps kept (a second at 10 Hz)
-  std::vector<MountedLidar> lidars;         // to tell why a cell went unseen; none: nothing said
+  std::vector<MountedLidar> lidars;       // to tell why a cell went unseen; none: nothing said
 };
 
 struct CostmapPose {

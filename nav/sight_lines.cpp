@@ -35,7 +35,7 @@ SightLines::SightLines(const SightConfig& config) : config_(config) {
     for (auto* edges : {&lidar.lowest_level, &lidar.highest_level, &lidar.lowest, &lidar.highest}) {
       edges->assign(config.sectors, 0.0f);
     }
-    beam_edges(lidar, 0, 0, lidar.lowest_level, lidar.highest_level);
+    beam_edges(lidar.mount, 0, 0, lidar.lowest_level, lidar.highest_level);
     lidar.horizon.assign(config.sectors * bins_, kNothing);
     lidar.ground_z.assign(config.sectors * bins_, kNothing);
     lidar.cell_sector.resize(side * side);
@@ -59,9 +59,8 @@ std::size_t SightLines::sector_of(double dx, double dy) const noexcept {
   return std::min(config_.sectors - 1, static_cast<std::size_t>(p * static_cast<double>(config_.sectors)));
 }
 
-void SightLines::beam_edges(const Lidar& lidar, double roll_rad, double pitch_rad, std::vector<float>& lowest,
+void SightLines::beam_edges(const MountedLidar& m, double roll_rad, double pitch_rad, std::vector<float>& lowest,
                             std::vector<float>& highest) const noexcept {
-  const MountedLidar& m = lidar.mount;
   const Eigen::Matrix3d r = rotation(roll_rad, pitch_rad, 0) * rotation(m.roll_rad, m.pitch_rad, m.yaw_rad);
   std::fill(lowest.begin(), lowest.end(), 1e9f);
   std::fill(highest.begin(), highest.end(), -1e9f);
@@ -95,7 +94,7 @@ void SightLines::beam_edges(const Lidar& lidar, double roll_rad, double pitch_ra
 void SightLines::look(std::span<const LabelledPoint> points, double roll_rad, double pitch_rad) noexcept {
   const Eigen::Matrix3d level = rotation(roll_rad, pitch_rad, 0);
   for (Lidar& lidar : lidars_) {
-    beam_edges(lidar, roll_rad, pitch_rad, lidar.lowest, lidar.highest);
+    beam_edges(lidar.mount, roll_rad, pitch_rad, lidar.lowest, lidar.highest);
     const Eigen::Vector3d at = level * Eigen::Vector3d(lidar.mount.x_m, lidar.mount.y_m, lidar.mount.z_m);
     lidar.x_m = at.x();
     lidar.y_m = at.y();

@@ -80,7 +80,7 @@ class SightLines {
     double x_m = 0, y_m = 0, z_m = 0;  // the lidar now, in the robot frame
   };
   std::size_t sector_of(double dx, double dy) const noexcept;
-  void beam_edges(const Lidar& lidar, double roll_rad, double pitch_rad, std::vector<float>& lowest,
+  void beam_edges(const MountedLidar& mount, double roll_rad, double pitch_rad, std::vector<float>& lowest,
                   std::vector<float>& highest) const noexcept;
 
   SightConfig config_;

@@ -40,6 +40,8 @@ void ShortRangeTask::step(const rt::TaskContext& context) {
       }
       unused_[unit] = scan->sequence + 1;
     }
+    // z left at 0: the mid range registers its window without the scans' heights. With them
+    // the Husky, Spot and X-Maxx did worse on the mine (BENCHMARKS.md); not yet traced.
     layer_.update(std::span<const Point>(points_.data(), n),
                   {at_newest.x_m, at_newest.y_m, at_newest.yaw_rad, newest->end_time_ns, 0, at_newest.roll_rad,
                    at_newest.pitch_rad});
