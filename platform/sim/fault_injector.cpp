@@ -7,6 +7,8 @@ namespace talus::platform::sim {
 
 namespace {
 bool has_area(FaultKind kind) noexcept { return kind == FaultKind::kDust || kind == FaultKind::kMud; }
+// Whether it changes what the lidars see or the robot stands on.
+bool changes_geometry(FaultKind kind) noexcept { return has_area(kind) || kind == FaultKind::kObstacle; }
 double seconds(std::int64_t ns) noexcept { return static_cast<double>(ns) * 1e-9; }
 }  // namespace
 
@@ -14,13 +16,14 @@ FaultInjector::FaultInjector(std::vector<Fault> faults, std::size_t lidars, bool
     : faults_(std::move(faults)),
       started_(faults_.size()),
       ended_(faults_.size()),
-      area_(faults_.size()),
+      slot_(faults_.size()),
       left_x_(faults_.size()),
       left_y_(faults_.size()),
       lidar_silent_(lidars) {
-  std::size_t next_area = 0;
+  std::size_t next_area = 0, next_wall = 0;
   for (std::size_t i = 0; i < faults_.size(); ++i) {
-    if (has_area(faults_[i].kind)) area_[i] = next_area++;
+    if (has_area(faults_[i].kind)) slot_[i] = next_area++;
+    if (faults_[i].kind == FaultKind::kObstacle) slot_[i] = next_wall++;
     const FaultKind k = faults_[i].kind;
     const bool on_drives = k == FaultKind::kHeartbeatLost || k == FaultKind::kDriveFault || k == FaultKind::kBusOff ||
                            k == FaultKind::kCanDrop;
@@ -29,15 +32,18 @@ FaultInjector::FaultInjector(std::vector<Fault> faults, std::size_t lidars, bool
 }
 
 std::size_t FaultInjector::areas(const std::vector<Fault>& faults) noexcept {
-  std::size_t n = 0;
-  for (const Fault& f : faults) n += has_area(f.kind);
-  return n;
+  return static_cast<std::size_t>(std::count_if(faults.begin(), faults.end(), [](const Fault& f) { return has_area(f.kind); }));
+}
+
+std::size_t FaultInjector::walls(const std::vector<Fault>& faults) noexcept {
+  return static_cast<std::size_t>(
+      std::count_if(faults.begin(), faults.end(), [](const Fault& f) { return f.kind == FaultKind::kObstacle; }));
 }
 
 bool FaultInjector::changes_world(std::int64_t time_ns) const noexcept {
   const double t = seconds(time_ns);
   for (std::size_t i = 0; i < faults_.size(); ++i) {
-    if (has_area(faults_[i].kind) && faults_[i].active_at(t) != (started_[i] && !ended_[i])) return true;
+    if (changes_geometry(faults_[i].kind) && faults_[i].active_at(t) != (started_[i] && !ended_[i])) return true;
   }
   return false;
 }
@@ -59,7 +65,7 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
     }
     if (started_[i] && !active && !ended_[i]) {
       ended_[i] = true;
-      if (has_area(f.kind)) world.deactivate(area_[i]);
+      if (has_area(f.kind)) world.deactivate(slot_[i]);
     }
     if (!active) continue;
     EstimatorFault& estimator = estimators_[static_cast<std::size_t>(f.source)];
@@ -73,7 +79,7 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
           surface.dust_density = f.density;
           surface.slip = f.slip;
           surface.sink_mps = f.sink_mps;
-          world.activate(area_[i], robot.x_m, robot.y_m, f.radius_m, surface);
+          world.activate(slot_[i], robot.x_m, robot.y_m, f.radius_m, surface);
         }
         break;
       case FaultKind::kOdometryJump:
@@ -92,6 +98,13 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
       case FaultKind::kHeartbeatLost:
       case FaultKind::kDriveFault: break;  // the emulators': drive_faults()
       case FaultKind::kTaskOverrun: break;  // the executive's: OverrunInjector
+      case FaultKind::kObstacle:
+        if (begins) {
+          const double c = std::cos(robot.yaw_rad), s = std::sin(robot.yaw_rad);
+          world.stand(slot_[i], robot.x_m + f.ahead_m * c, robot.y_m + f.ahead_m * s, robot.yaw_rad, f.thickness_m,
+                      f.width_m, f.height_m);
+        }
+        break;
     }
   }
 }

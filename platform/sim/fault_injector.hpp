@@ -22,6 +22,8 @@ class FaultInjector {
   FaultInjector(std::vector<Fault> faults, std::size_t lidars, bool can_drives);
   // The areas of the world the script's dust and mud need.
   static std::size_t areas(const std::vector<Fault>& faults) noexcept;
+  // The walls its obstacles stand up.
+  static std::size_t walls(const std::vector<Fault>& faults) noexcept;
 
   // Whether the step to `time_ns` switches an area of the world (the lidars' casts pending
   // must be made first, in the world as it was).
@@ -45,7 +47,7 @@ class FaultInjector {
  private:
   std::vector<Fault> faults_;
   std::vector<bool> started_, ended_;
-  std::vector<std::size_t> area_;  // per fault: its area of the world (dust, mud)
+  std::vector<std::size_t> slot_;  // per fault: its area (dust, mud) or wall (obstacle) of the world
   std::vector<double> left_x_, left_y_;  // per fault: the robot's left when it began (jump, drift)
   std::vector<bool> lidar_silent_;
   std::array<EstimatorFault, 2> estimators_{};

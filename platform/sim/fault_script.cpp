@@ -11,7 +11,8 @@ namespace {
 constexpr FaultKind kKinds[] = {FaultKind::kLidarSilent,  FaultKind::kLidarsSilent,  FaultKind::kDust,
                                 FaultKind::kMud,          FaultKind::kOdometryJump,  FaultKind::kOdometryDrift,
                                 FaultKind::kOdometryStop, FaultKind::kHeartbeatLost, FaultKind::kDriveFault,
-                                FaultKind::kBusOff,       FaultKind::kCanDrop,       FaultKind::kTaskOverrun};
+                                FaultKind::kBusOff,       FaultKind::kCanDrop,       FaultKind::kTaskOverrun,
+                                FaultKind::kObstacle};
 }  // namespace
 
 const char* to_string(FaultKind kind) noexcept {
@@ -28,6 +29,7 @@ const char* to_string(FaultKind kind) noexcept {
     case FaultKind::kBusOff: return "bus_off";
     case FaultKind::kCanDrop: return "can_drop";
     case FaultKind::kTaskOverrun: return "task_overrun";
+    case FaultKind::kObstacle: return "obstacle";
   }
   return "?";
 }
@@ -49,7 +51,7 @@ std::vector<Fault> parse_fault_script(const std::string& text, const std::string
     if (found == std::end(kKinds)) {
       r.fail(n["fault"], at + ".fault",
              "'" + kind + "': lidar_silent, lidars_silent, dust, mud, odometry_jump, odometry_drift, odometry_stop, "
-             "heartbeat_lost, drive_fault, bus_off, can_drop or task_overrun");
+             "heartbeat_lost, drive_fault, bus_off, can_drop, task_overrun or obstacle");
     }
     f.kind = *found;
     f.at_s = r.required_in_range<double>(n, "at_s", at, 0.0, 1e6);
@@ -139,6 +141,14 @@ std::vector<Fault> parse_fault_script(const std::string& text, const std::string
           r.fail(n["task"], at + ".task", "'" + f.task + "' is not a task of the schedule");
         }
         f.us = r.required_in_range<std::uint32_t>(n, "us", at, 1, 10'000'000);
+        break;
+      case FaultKind::kObstacle:
+        r.allow_only(n, at, {"at_s", "fault", "ahead_m", "width_m", "height_m", "thickness_m"});
+        f.for_s = 1e9;
+        f.ahead_m = r.required_in_range<double>(n, "ahead_m", at, 0.0, 1000.0);
+        f.width_m = r.required_in_range<double>(n, "width_m", at, 0.01, 1000.0);
+        f.height_m = r.required_in_range<double>(n, "height_m", at, 0.01, 100.0);
+        f.thickness_m = r.in_range<double>(n, "thickness_m", at, r.optional<double>(n, "thickness_m", at, 0.3), 0.01, 100.0);
         break;
     }
     faults.push_back(f);

@@ -21,6 +21,9 @@
 //   can_drop        each frame on the drives' bus is lost with probability `fraction`, for for_s
 //   task_overrun    task `task` (the schedule's name) takes `us` longer in every instance
 //                   for for_s: a real overrun, which the task health judges
+//   obstacle        a wall `width_m` wide, `height_m` high and thickness_m (default 0.3)
+//                   thick stands ahead_m in front of the robot, across its heading, for good:
+//                   an obstacle that appears after the plans were made, or a dead end
 // A drive fault without `node` is the robot's first drive's. A robot without CAN drives (the
 // legged one) has nothing for the four drive and bus faults to act on: they are kept, and counted
 // as not applicable (FaultInjector::not_applicable()).
@@ -35,7 +38,7 @@ namespace talus::platform::sim {
 
 enum class FaultKind : std::uint8_t {
   kLidarSilent, kLidarsSilent, kDust, kMud, kOdometryJump, kOdometryDrift, kOdometryStop, kHeartbeatLost,
-  kDriveFault, kBusOff, kCanDrop, kTaskOverrun,
+  kDriveFault, kBusOff, kCanDrop, kTaskOverrun, kObstacle,
 };
 const char* to_string(FaultKind kind) noexcept;
 
@@ -53,6 +56,7 @@ struct Fault {
   std::uint16_t code = 0x2310;
   std::string task;                               // task_overrun
   std::uint32_t us = 0;
+  double ahead_m = 0, width_m = 0, height_m = 0, thickness_m = 0;  // obstacle
   bool active_at(double t_s) const noexcept { return t_s >= at_s && t_s < at_s + for_s; }
 };
 

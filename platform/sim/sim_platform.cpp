@@ -17,7 +17,7 @@ constexpr double kMovingMps = 0.05;
 
 SimPlatform::SimPlatform(const World& world, const RobotConfig& robot, const SimConfig& config, std::uint64_t seed,
                          const std::vector<Fault>& faults)
-    : world_(world, FaultInjector::areas(faults)),
+    : world_(world, FaultInjector::areas(faults), FaultInjector::walls(faults)),
       faults_(faults, robot.lidars.size(), robot.can.has_value()),
       robot_(world_, robot, world.info().start),
       odometry_sim_(config.odometry, seed, !robot.can.has_value()),

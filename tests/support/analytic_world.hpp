@@ -16,6 +16,8 @@ class AnalyticWorld final : public platform::sim::World {
                 double mud_from_x_m = 1e9)
       : ground_(std::move(ground)), mud_(mud), mud_from_x_m_(mud_from_x_m) {
     info_.resolution_m = 0.05;
+    info_.origin_x_m = info_.origin_y_m = -500;  // a kilometre square about the origin
+    info_.cells_x = info_.cells_y = 20'000;
   }
   const platform::sim::WorldInfo& info() const noexcept override { return info_; }
   float ground_z(double x, double y) const noexcept override { return ground_(x, y); }

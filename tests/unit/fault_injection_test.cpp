@@ -4,7 +4,7 @@
 // episode, which recoveries ran, or the safe stop and when — and that the run's recording
 // lost nothing and replays bit for bit. The simulator applies faults to its own devices
 // and world only (platform/sim/fault_script.hpp); everything after is Talus's reaction.
-// A dead end is a world, not a fault of the script: the boxed-in pen (planned_drive_test).
+// A dead end is also a world: the boxed-in pen (planned_drive_test).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -208,6 +208,30 @@ TEST(FaultInjection, TheRobotSinksInMudItTriesEveryRecoveryAndStopsSafely) {
   EXPECT_EQ(summary_number(s, "recoveries_failed"), 4.0) << s;
   EXPECT_TRUE(has(s, "\"safe_stop_reason\": \"every recovery tried\"")) << s;
   EXPECT_EQ(summary_number(s, "safe_stop_time_s"), 53.5) << s;
+}
+
+// The classic trap of an obstacle that appears after the mid-range plan was made: 6 s in,
+// with the way planned straight down the open ground, a wall 4 m wide stands 5 m ahead.
+// The robot goes round it, with no recovery: 41.2 m for the 40 m straight.
+TEST(FaultInjection, AWallAppearsAheadAfterThePlansTheRobotGoesRoundIt) {
+  const std::string s = run_with("wall-appears", "{at_s: 6, fault: obstacle, ahead_m: 5, width_m: 4, height_m: 1.5}");
+  expect_goal(s);
+  EXPECT_EQ(summary_number(s, "faults_injected"), 1.0) << s;
+  EXPECT_GT(summary_number(s, "distance_m"), 41.0) << s;
+}
+
+// A dead end: the wall stands across the whole world. No way round it lies within the
+// world, but the planners cannot tell the world's edge from unseen ground a way may lead
+// through, so the robot looks along the wall, backs up twice when it makes no progress,
+// and never drives off the edge: the mission ends at its time limit, safe.
+TEST(FaultInjection, AWallAcrossTheWholeWayTheRobotSearchesAlongItAndNeverLeavesTheWorld) {
+  const std::string s = run_with("dead-end", "{at_s: 6, fault: obstacle, ahead_m: 5, width_m: 30, height_m: 1.5}");
+  expect_whole_and_safe(s);
+  EXPECT_EQ(summary_number(s, "goals_reached"), 0.0) << s;
+  EXPECT_TRUE(has(s, "\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 0}")) << s;
+  EXPECT_TRUE(has(s, "\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 2, \"max_clearance\": 0, \"wall_follow\": 0}"))
+      << s;
+  EXPECT_EQ(summary_number(s, "sim_time_s"), 120.0) << s;
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
       "  - {at_s: 6, fault: can_drop, fraction: 0.25, for_s: 0.5}\n",
       "faults.yaml", robot("husky"), kTasks);
   testing::AnalyticWorld flat([](double, double) { return 0.0f; });
-  FaultedWorld world(flat, FaultInjector::areas(faults));
+  FaultedWorld world(flat, FaultInjector::areas(faults), FaultInjector::walls(faults));
   FaultInjector injector(faults, 1, true);
   const TruePose facing_y{0, 0, 0, 0, 0, std::numbers::pi / 2};  // its left is -x
   for (std::int64_t t = 5'000'000; t <= 7'000'000'000; t += 5'000'000) {
@@ -101,7 +101,7 @@ TEST(FaultInjector, DustAndMudTakeTheWorldsGroundRoundTheRobotWhereTheyBegin) {
       "  - {at_s: 3, fault: mud, radius_m: 2, slip: 0.6, sink_mps: 0.02}\n",
       "faults.yaml", robot("husky"), kTasks);
   testing::AnalyticWorld flat([](double, double) { return 0.0f; });
-  FaultedWorld world(flat, FaultInjector::areas(faults));
+  FaultedWorld world(flat, FaultInjector::areas(faults), FaultInjector::walls(faults));
   FaultInjector injector(faults, 1, true);
   const auto at = [&](double t_s, double x_m) {
     const auto t = static_cast<std::int64_t>(t_s * 1e9);
@@ -119,6 +119,39 @@ TEST(FaultInjector, DustAndMudTakeTheWorldsGroundRoundTheRobotWhereTheyBegin) {
   at(100.0, 30);
   EXPECT_EQ(world.surface(21, 0).slip, 0.6);
   EXPECT_EQ(world.surface(23, 0).slip, 0.0);
+}
+
+TEST(FaultInjector, AnObstacleStandsAcrossTheRobotsHeadingAheadOfItForTheLidarAndTheWheels) {
+  const std::vector<Fault> faults = parse_fault_script(
+      "faults:\n  - {at_s: 2, fault: obstacle, ahead_m: 6, width_m: 3, height_m: 1.5}\n", "faults.yaml", robot("husky"),
+      kTasks);
+  ASSERT_EQ(faults.size(), 1u);
+  EXPECT_DOUBLE_EQ(faults[0].thickness_m, 0.3);  // the default
+  testing::AnalyticWorld flat([](double, double) { return 0.2f; });
+  FaultedWorld world(flat, FaultInjector::areas(faults), FaultInjector::walls(faults));
+  FaultInjector injector(faults, 1, true);
+  const TruePose facing_y{1, 2, 0.2, 0, 0, std::numbers::pi / 2};  // at (1, 2): the wall's centre (1, 8)
+  const double origin[3] = {1, 2, 0.7}, north[3] = {0, 1, 0}, east[3] = {1, 0, 0};
+  EXPECT_FALSE(injector.changes_world(1'000'000'000));
+  injector.step(1'000'000'000, 0.005, facing_y, world);
+  EXPECT_FALSE(world.cast(origin, north, 100).hit);  // the analytic world is open
+  EXPECT_FALSE(world.surface(1, 8).solid);
+  EXPECT_TRUE(injector.changes_world(2'000'000'000));
+  injector.step(2'000'000'000, 0.005, facing_y, world);
+  const RayHit hit = world.cast(origin, north, 100);
+  ASSERT_TRUE(hit.hit);
+  EXPECT_NEAR(hit.range_m, 5.85, 1e-9);  // its face, half its 0.3 m short of 6 m
+  EXPECT_FALSE(world.cast(origin, north, 5.0).hit);
+  EXPECT_FALSE(world.cast(origin, east, 100).hit);
+  const double over[3] = {0, 1, 0.25};  // climbing over its 1.7 m top
+  EXPECT_FALSE(world.cast(origin, over, 100).hit);
+  EXPECT_TRUE(world.surface(1, 8).solid);
+  EXPECT_TRUE(world.surface(2.45, 8.1).solid);  // 1.5 m either side
+  EXPECT_FALSE(world.surface(2.6, 8).solid);
+  EXPECT_FALSE(world.surface(1, 8.2).solid);
+  EXPECT_FLOAT_EQ(world.ground_z(1, 8), 1.7f);
+  EXPECT_FLOAT_EQ(world.ground_z(1, 7), 0.2f);
+  EXPECT_FALSE(injector.changes_world(3'000'000'000));  // it stays
 }
 
 TEST(LossyCanBus, LosesTheSetShareOfFramesBothWaysTheSameOnesForTheSameSeed) {
