@@ -415,14 +415,16 @@ void SimApp::write_artifacts(const std::string& out_dir) const {
   if (!platform_) return;
   std::vector<FailureMark> marks;
   for (const Failure& f : platform_->robot().failures()) marks.push_back({f.x_m, f.y_m, to_string(f.kind)});
-  // Ground truth for this platform, drawn under the path and exported for evaluation.
+  // Ground truth for this platform, drawn under the path and exported for evaluation: the
+  // world as the run's faults left it (a wall one stood up is there).
   const PlatformEnvelope envelope{robot_.length_m, robot_.width_m, robot_.ground_clearance_m, robot_.max_step_m,
                                   robot_.max_tilt_rad};
   HazardOptions options;
   options.body_height_m = robot_.ground_clearance_m + robot_.height_m;
-  const HazardMap hazards = compute_hazard_map(*world_, envelope, options);
+  const World& world = platform_->world();
+  const HazardMap hazards = compute_hazard_map(world, envelope, options);
   write_hazard_pgm(out_dir + "/hazards.pgm", hazards);
-  render_map_png(out_dir + "/map.png", *world_, &hazards, platform_->path(), marks);
+  render_map_png(out_dir + "/map.png", world, &hazards, platform_->path(), marks);
   // The three layers as the run left them, beside the ground truth.
   const nav::ShortRangeLayer& layer = short_range_->layer();
   TruePose truth;

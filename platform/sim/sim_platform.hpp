@@ -96,6 +96,8 @@ class SimPlatform {
   }
 
   const RobotSim& robot() const noexcept { return robot_; }
+  // The world as the faults have left it so far (walls stood up, mud laid).
+  const World& world() const noexcept { return world_; }
   const FaultInjector& faults() const noexcept { return faults_; }
   // The true pose at simulated time `time_ns` within the last 2.5 s of progress() (the
   // physics step at or before it), for scoring what the robot perceived then; false when
