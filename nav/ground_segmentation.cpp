@@ -108,6 +108,13 @@ void GroundSegmentation::fit_segment(std::size_t segment) noexcept {
       // taken it from there: a sloping tunnel roof seen between two rings is not ground.
       if (std::abs(slope) < config_.flat_slope && offset - ground_below_sensor > config_.max_start_height_m) return;
       if (std::abs(start_z - ground_below_sensor) > config_.max_start_height_m + config_.max_slope * start_m) return;
+      // Inside the blind radius the lowest beam passes above the ground: a line starting
+      // there is on ground only as high as ground rising from under the sensor could have
+      // reached (the foot of a ramp), not on the bottom of a wall beside the robot.
+      if (static_cast<double>(from_bin) * config_.bin_m < config_.blind_radius_m &&
+          start_z - ground_below_sensor > config_.step_height_m + config_.max_slope * start_m) {
+        return;
+      }
     }
     have_ground = true;
     ground_slope = slope;

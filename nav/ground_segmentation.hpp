@@ -8,7 +8,10 @@
 // within `max_fit_error_m` and the slope within `max_slope`; a line is ground when it is
 // no steeper than that and, if nearly flat, starts near the ground height below the
 // sensor. A point is ground when it lies within `step_height_m` of its segment's ground
-// line at its range — what the platform can step over is ground to it.
+// line at its range — what the platform can step over is ground to it. Close to the
+// sensor, where its beams do not reach the ground, the lowest returns from a wall beside
+// it fit a line as flat as ground: there a first line must start no higher than ground
+// rising from under the sensor could have reached (blind_radius_m).
 //
 // Points are in a gravity-aligned frame whose origin is `sensor_height_m` above the ground
 // (the sensor frame of a level lidar; for a base frame with its origin on the ground, 0).
@@ -33,6 +36,10 @@ struct GroundSegmentationConfig {
   double max_slope = 0.15;           // rise over run of a ground line
   double flat_slope = 0.05;          // below this a line must start near the ground height
   double max_start_height_m = 0.35;  // how near
+  // Within this range of the sensor no beam reaches the ground below it (its height over
+  // the tangent of the lowest beam's depression; 0: none). A first line starting there is
+  // ground only as high as a step plus ground rising at max_slope from under the sensor.
+  double blind_radius_m = 0.0;
   double max_fit_error_m = 0.06;     // RMS height residual of a line's prototypes
   double max_jump_m = 0.05;          // a prototype this far off the line ends it
   std::size_t extend_bins = 1;       // a line covers this many empty bins past its ends

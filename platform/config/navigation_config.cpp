@@ -93,6 +93,11 @@ nav::ShortRangeConfig parse_short_range_config(const std::string& text, const st
   const drivers::Pose3 lidar = robot.lidars.front().base_from_sensor.to_pose();
   c.segmentation.sensor_height_m = lidar.z_m;
   c.segmentation.step_height_m = robot.max_step_m;
+  if (const drivers::LidarModel& model = robot.lidars.front().model; model.lasers > 0) {
+    const auto beams = std::span(model.elevation_deg).first(model.lasers);
+    const double lowest_rad = *std::min_element(beams.begin(), beams.end()) * std::numbers::pi / 180;
+    c.segmentation.blind_radius_m = lowest_rad < 0 ? lidar.z_m / std::tan(-lowest_rad) : c.segmentation.max_range_m;
+  }
   c.sensor_x_m = lidar.x_m;
   c.sensor_y_m = lidar.y_m;
   for (const LidarMount& mount : robot.lidars) {

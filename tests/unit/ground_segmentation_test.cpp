@@ -1,11 +1,13 @@
 // Line-fit ground segmentation: analytic terrain labelled as it is (a plane at the sensor's
 // height, a gentle slope, a box, a wall, a steep ramp, the floor beyond a ramp's foot, a
-// floor below the robot's plinth, the floor seen again past an edge), its scoring against SemanticKITTI
+// floor below the robot's plinth, the floor seen again past an edge, a wall's foot beside
+// the sensor), its scoring against SemanticKITTI
 // class ids, the real labelled KITTI scan, and no allocation per scan.
 #include "nav/ground_segmentation.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -193,6 +195,39 @@ TEST(GroundSegmentation, TheFloorBelowAnEdgeSeenAgainFartherOutIsGround) {
   const GroundTally floor = tally(points, labels, [](const Point& p) { return p.x_m > 4 && p.x_m < 12 && std::abs(p.y_m) < 1; });
   ASSERT_GT(floor.points, 300u);
   EXPECT_EQ(floor.ground, floor.points);
+}
+
+TEST(GroundSegmentation, AWallsFootInsideTheBlindRadiusIsNotGround) {
+  // A VLP-16 0.55 m up (the Husky's) sees no ground within 2.05 m (15° down). Beside a wall
+  // there — which hides the floor behind it — its lowest returns fit a flat line 0.33 m
+  // above the ground below it, near enough for a first line, and the wall above them passed
+  // for obstacles a few centimetres high: the Husky, started 0.2 m from a wall, turned into
+  // it. Here, straight ahead, that line from 0.5 to 1.5 m and the wall 0.2 m above it.
+  std::vector<Point> points;
+  for (int k = 0; k <= 20; ++k) {
+    const auto r = static_cast<float>(0.5 + 0.05 * k);
+    points.push_back({r, 0.01f, -0.22f});
+    points.push_back({r, 0.01f, -0.02f});
+  }
+  GroundSegmentationConfig config = config_at(0.55, 0.30);
+  config.step_height_m = 0.10;
+  GroundSegmentation unaware(config);
+  const auto fooled = label_all(unaware, points);
+  EXPECT_EQ(std::count(fooled.begin(), fooled.end(), GroundLabel::kGround), 21);  // the line's own points
+  EXPECT_NEAR(unaware.height_above_ground(1), 0.2f, 1e-4f);
+  config.blind_radius_m = 0.55 / std::tan(15 * std::numbers::pi / 180);
+  GroundSegmentation segmentation(config);
+  const auto labels = label_all(segmentation, points);
+  EXPECT_EQ(std::count(labels.begin(), labels.end(), GroundLabel::kUnknown), 42);  // no ground seen there
+  // Ground rising from under the sensor at up to max_slope is still ground there: a 12°
+  // ramp from 0.3 m on.
+  std::vector<Point> ramp;
+  for (int k = 0; k <= 60; ++k) {
+    const double r = 0.5 + 0.1 * k;
+    ramp.push_back({static_cast<float>(r), 0.01f, static_cast<float>(-0.55 + 0.21 * (r - 0.3))});
+  }
+  const auto on_ramp = label_all(segmentation, ramp);
+  EXPECT_EQ(std::count(on_ramp.begin(), on_ramp.end(), GroundLabel::kGround), 61);
 }
 
 TEST(GroundSegmentation, PointsOutOfRangeOrNotFiniteAreUnknown) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -66,6 +67,12 @@ TEST(NavigationConfig, EveryLidarsMountGoesToTheSightLines) {
   EXPECT_DOUBLE_EQ(short_range.lidars[0].pitch_rad, 0.0);
   EXPECT_NEAR(short_range.lidars[1].pitch_rad, 20 * std::numbers::pi / 180, 1e-6);
   EXPECT_NEAR(short_range.lidars[1].x_m, 0.50, 1e-9);
+}
+
+TEST(NavigationConfig, TheSegmentationsBlindRadiusIsTheFirstLidarsHeightOverItsLowestBeam) {
+  // The Husky's VLP-16, 0.55 m up, 15° down at its lowest: 2.05 m.
+  const nav::ShortRangeConfig short_range = parse_short_range_config(read_config_text(kFile), kFile, husky());
+  EXPECT_NEAR(short_range.segmentation.blind_radius_m, 0.55 / std::tan(15 * std::numbers::pi / 180), 1e-6);
 }
 
 TEST(NavigationConfig, ABadValueNamesFileLineAndKey) {

@@ -60,6 +60,19 @@ TEST_P(Trap, HuskyReachesTheGoal) {
 INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside", "pole_field"),
                          [](const auto& world) { return std::string(world.param); });
 
+// Started 0.2 m from a wall with the goal behind it, the Husky must not turn on the spot
+// into the wall, which its lidar sees only from 0.4 m up: before the ground segmentation
+// knew its blind radius, the wall's lowest returns passed for ground and the rest for
+// obstacles 0.1 m high, and the Husky hit the wall 1.6 s in.
+TEST(PlannedDrive, StartedBesideAWallTheHuskyDoesNotTurnIntoIt) {
+  const std::string dir = fresh_dir("planned-wall-beside");
+  ASSERT_EQ(record_sim(dir, test_world("wall_beside"), "husky", 0, std::nullopt, true, "", "planned"), 0);
+  const std::string summary = read_text(dir + "/summary.json");
+  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
+  EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
+  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
+}
+
 class EveryRobot : public testing::TestWithParam<const char*> {};
 
 TEST_P(EveryRobot, FindsTheGapInAWallAndReachesTheGoal) {
@@ -123,25 +136,26 @@ TEST(PlannedDrive, WhereItsWheelsSlippedTheHuskyGoesRoundAfterwards) {
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
-// Up a ramp within the Husky's tilt limit but within the monitor's margin of it. The one
-// time it leans more than 20 degrees (23.93 at the peak, a plan before the monitor sees
-// it: at 10 Hz the margin cannot take back the first lean) it backs down the trail it came
-// by; twice besides it makes no progress at the ramp's foot and backs off, and it never
-// leans that far again until the 90 s limit. (A spent tip-over ladder's safe stop:
-// health_monitor_test.)
+// Up a ramp within the Husky's tilt limit but within the monitor's margin of it. Three
+// times it leans more than 20 degrees (24.24 at the peak, a plan before the monitor sees
+// it: at 10 Hz the margin cannot take back the first lean) and backs down the trail it
+// came by, once besides it makes no progress at the ramp's foot, and with its tip-over
+// ladder spent it stops safely, never past its limit. (Before the ground segmentation knew
+// its lidar's blind radius, it leant over 20 degrees once, at 23.93, and waited at the
+// foot until the 90 s limit.)
 TEST(PlannedDrive, LeaningWithinItsTiltMarginTheHuskyBacksDownAndNeverTips) {
   const std::string dir = fresh_dir("planned-lean-ramp");
   ASSERT_EQ(record_sim(dir, test_world("lean_ramp"), "husky", 0, std::nullopt, true, "", "planned"), 0);
   const std::string summary = read_text(dir + "/summary.json");
   EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
-  EXPECT_EQ(summary_number(summary, "max_tilt_deg"), 23.93) << summary;
-  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 2, \"no_route\": 0, \"tip_over\": 1}"),
+  EXPECT_EQ(summary_number(summary, "max_tilt_deg"), 24.24) << summary;
+  EXPECT_NE(summary.find("\"troubles\": {\"nothing_safe\": 0, \"no_progress\": 1, \"no_route\": 0, \"tip_over\": 3}"),
             std::string::npos) << summary;
   EXPECT_NE(summary.find("\"recoveries_started\": {\"clear_maps\": 0, \"backtrack\": 3, \"max_clearance\": 0, \"wall_follow\": 0}"),
             std::string::npos) << summary;
   EXPECT_EQ(summary_number(summary, "recoveries_succeeded"), 3.0) << summary;
-  EXPECT_NE(summary.find("\"safe_stop\": false"), std::string::npos) << summary;
-  EXPECT_EQ(summary_number(summary, "sim_time_s"), 90.0) << summary;
+  EXPECT_NE(summary.find("\"safe_stop_reason\": \"every recovery tried\""), std::string::npos) << summary;
+  EXPECT_EQ(summary_number(summary, "safe_stop_time_s"), 51.7) << summary;
   EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
 }
 
