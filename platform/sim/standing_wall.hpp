@@ -2,9 +2,10 @@
 // A wall a fault stood up in the simulated world (platform/sim/faulted_world.hpp): a box
 // upright on the ground, `thickness_m` along its yaw and `width_m` across it, between two
 // heights. Geometry only: whether a point lies under it, where a ray enters it.
-#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "platform/sim/ray_slab.hpp"
 
 namespace talus::platform::sim {
 
@@ -33,20 +34,14 @@ class StandingWall {
   // height); 0 where the ray misses it or starts inside.
   double entry(const double o[3], const double d[3]) const noexcept {
     const double ox = o[0] - x_m_, oy = o[1] - y_m_;
-    const double origin[3] = {cos_ * ox + sin_ * oy, -sin_ * ox + cos_ * oy, o[2]};
+    // In the wall's frame, from its lowest corner.
+    const double origin[3] = {cos_ * ox + sin_ * oy + half_[0], -sin_ * ox + cos_ * oy + half_[1], o[2] - bottom_z_};
     const double direction[3] = {cos_ * d[0] + sin_ * d[1], -sin_ * d[0] + cos_ * d[1], d[2]};
-    const double lo[3] = {-half_[0], -half_[1], bottom_z_}, hi[3] = {half_[0], half_[1], top_z_};
+    const double size[3] = {2 * half_[0], 2 * half_[1], top_z_ - bottom_z_};
     double near = 0, far = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
-      if (direction[a] == 0) {
-        if (origin[a] < lo[a] || origin[a] > hi[a]) return 0;
-        continue;
-      }
-      double t0 = (lo[a] - origin[a]) / direction[a], t1 = (hi[a] - origin[a]) / direction[a];
-      if (t0 > t1) std::swap(t0, t1);
-      near = std::max(near, t0);
-      far = std::min(far, t1);
-      if (near > far) return 0;
+      const double inverse = direction[a] != 0 ? 1 / direction[a] : 0;
+      if (!clip_slab(origin[a], direction[a], inverse, size[a], near, far)) return 0;
     }
     return near;
   }

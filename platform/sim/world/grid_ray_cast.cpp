@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "platform/sim/ray_slab.hpp"
 #include "platform/sim/world/grid_world.hpp"
 
 namespace talus::platform::sim {
@@ -13,17 +14,6 @@ namespace talus::platform::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Narrows [t0, t1] to where o + t d lies in [0, size]; false when empty. `inverse` is
-// 1 / d: a ray pays three divisions, all up front.
-bool clip_slab(double o, double d, double inverse, double size, double& t0, double& t1) noexcept {
-  if (d == 0.0) return o >= 0.0 && o <= size;
-  double a = -o * inverse, b = (size - o) * inverse;
-  if (a > b) std::swap(a, b);
-  t0 = std::max(t0, a);
-  t1 = std::min(t1, b);
-  return t0 <= t1;
-}
 
 // Ray parameter of the grid line `boundary` (a cell index) along one axis.
 inline double crossing(std::int64_t boundary, double resolution_m, double o, double inverse) noexcept {
