@@ -27,7 +27,7 @@ FaultInjector::FaultInjector(std::vector<Fault> faults, std::size_t lidars, bool
     const FaultKind k = faults_[i].kind;
     const bool on_drives = k == FaultKind::kHeartbeatLost || k == FaultKind::kDriveFault || k == FaultKind::kBusOff ||
                            k == FaultKind::kCanDrop;
-    not_applicable_ += on_drives && !can_drives;
+    not_applicable_ += (on_drives && !can_drives) || (k == FaultKind::kLidarSilent && faults_[i].lidar >= lidars);
   }
 }
 
@@ -70,7 +70,9 @@ void FaultInjector::step(std::int64_t time_ns, double dt_s, const TruePose& robo
     if (!active) continue;
     EstimatorFault& estimator = estimators_[static_cast<std::size_t>(f.source)];
     switch (f.kind) {
-      case FaultKind::kLidarSilent: lidar_silent_[f.lidar] = true; break;
+      case FaultKind::kLidarSilent:
+        if (f.lidar < lidar_silent_.size()) lidar_silent_[f.lidar] = true;
+        break;
       case FaultKind::kLidarsSilent: std::fill(lidar_silent_.begin(), lidar_silent_.end(), true); break;
       case FaultKind::kDust:
       case FaultKind::kMud:

@@ -77,6 +77,10 @@ std::vector<Fault> parse_fault_script(const std::string& text, const std::string
       case FaultKind::kLidarSilent:
         r.allow_only(n, at, {"at_s", "fault", "for_s", "lidar"});
         lasting();
+        if (!n["lidar"]) {
+          f.lidar = robot.lidars.size() > 1 ? 0 : Fault::kNoLidar;  // one of two, where there are two
+          break;
+        }
         f.lidar = r.required<std::size_t>(n, "lidar", at);
         if (f.lidar >= robot.lidars.size()) {
           r.fail(n["lidar"], at + ".lidar",

@@ -7,7 +7,8 @@
 //     - {at_s: 60, fault: lidar_silent, lidar: 1, for_s: 30}
 //
 // with, per fault:
-//   lidar_silent    lidar `lidar` (the robot YAML's order) sends nothing for for_s
+//   lidar_silent    lidar `lidar` (the robot YAML's order) sends nothing for for_s; without
+//                   `lidar`, one of two: the first of a robot's lidars if it has more than one
 //   lidars_silent   no lidar sends anything for for_s
 //   dust            a dust burst of `density` within radius_m of where the robot is, for for_s
 //   mud             the ground within radius_m of where the robot is turns to mud (`slip`,
@@ -25,8 +26,9 @@
 //                   thick stands ahead_m in front of the robot, across its heading, for good:
 //                   an obstacle that appears after the plans were made, or a dead end
 // A drive fault without `node` is the robot's first drive's. A robot without CAN drives (the
-// legged one) has nothing for the four drive and bus faults to act on: they are kept, and counted
-// as not applicable (FaultInjector::not_applicable()).
+// legged one) has nothing for the four drive and bus faults to act on, nor one with a single
+// lidar for a lidar_silent without `lidar`: they are kept, and counted as not applicable
+// (FaultInjector::not_applicable()). A lidar or node named that the robot lacks is an error.
 // Parsed at start-up; the simulator applies it as time passes, allocation-free.
 #include <cstdint>
 #include <string>
@@ -47,7 +49,8 @@ enum class FaultedEstimator : std::uint8_t { kLio, kVio };
 struct Fault {
   double at_s = 0, for_s = 0;
   FaultKind kind = FaultKind::kLidarsSilent;
-  std::size_t lidar = 0;
+  static constexpr std::size_t kNoLidar = static_cast<std::size_t>(-1);
+  std::size_t lidar = 0;  // lidar_silent; kNoLidar: not applicable
   FaultedEstimator source = FaultedEstimator::kLio;
   double m = 0, mps = 0;                          // odometry_jump, odometry_drift
   double radius_m = 0, density = 0, slip = 0, sink_mps = 0;  // dust, mud

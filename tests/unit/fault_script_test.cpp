@@ -2,6 +2,7 @@
 // the injector turns faults into the simulator's devices' and world's state over time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "../support/analytic_world.hpp"
@@ -23,18 +24,33 @@ const std::vector<std::string> kTasks = {"short_range", "local_planner"};
 TEST(FaultScript, TheBuiltInSetHasOneOfEachInTimeOrder) {
   const std::string file = std::string(TALUS_SOURCE_DIR) + "/config/faults/default.yaml";
   const std::vector<Fault> faults = parse_fault_script(read_config_text(file), file, robot("husky"), kTasks);
-  ASSERT_EQ(faults.size(), 11u);
+  ASSERT_EQ(faults.size(), 14u);
   EXPECT_EQ(faults.front().kind, FaultKind::kOdometryJump);
   EXPECT_DOUBLE_EQ(faults.front().at_s, 30.0);
   EXPECT_EQ(faults[5].kind, FaultKind::kHeartbeatLost);
   EXPECT_EQ(faults[5].node, 1);  // no node given: the Husky's first drive
-  EXPECT_EQ(faults.back().kind, FaultKind::kMud);
+  EXPECT_EQ(faults.back().kind, FaultKind::kObstacle);
   for (std::size_t i = 1; i < faults.size(); ++i) EXPECT_LE(faults[i - 1].at_s, faults[i].at_s);
-  // The legged Spot has no CAN drive for the drive faults: they are kept and act on none.
+  // Every kind of fault the simulator injects, once (odometry_stop twice: the LIO and the VIO).
+  for (const FaultKind kind : {FaultKind::kLidarSilent, FaultKind::kLidarsSilent, FaultKind::kDust, FaultKind::kMud,
+                               FaultKind::kOdometryJump, FaultKind::kOdometryDrift, FaultKind::kOdometryStop,
+                               FaultKind::kHeartbeatLost, FaultKind::kDriveFault, FaultKind::kBusOff, FaultKind::kCanDrop,
+                               FaultKind::kTaskOverrun, FaultKind::kObstacle}) {
+    EXPECT_EQ(std::count_if(faults.begin(), faults.end(), [&](const Fault& f) { return f.kind == kind; }),
+              kind == FaultKind::kOdometryStop ? 2 : 1)
+        << to_string(kind);
+  }
+  // The Husky has one lidar: the one-of-two fault has none to silence.
+  EXPECT_EQ(FaultInjector(faults, 1, true).not_applicable(), 1u);
+  // The legged Spot has no CAN drive for the drive faults either: they are kept and act on none.
   const std::vector<Fault> spot = parse_fault_script(read_config_text(file), file, robot("spot"), kTasks);
   EXPECT_EQ(spot[5].node, 0);
-  EXPECT_EQ(FaultInjector(spot, 1, false).not_applicable(), 4u);
-  EXPECT_EQ(FaultInjector(faults, 1, true).not_applicable(), 0u);
+  EXPECT_EQ(FaultInjector(spot, 1, false).not_applicable(), 5u);
+  // The Telemax has two: the first goes silent.
+  const std::vector<Fault> telemax = parse_fault_script(read_config_text(file), file, robot("telemax"), kTasks);
+  EXPECT_EQ(telemax[11].kind, FaultKind::kLidarSilent);
+  EXPECT_EQ(telemax[11].lidar, 0u);
+  EXPECT_EQ(FaultInjector(telemax, 2, true).not_applicable(), 0u);
 }
 
 TEST(FaultScript, AWrongFaultNamesFileLineAndKey) {
@@ -57,6 +73,22 @@ TEST(FaultScript, AWrongFaultNamesFileLineAndKey) {
             std::string::npos);
   EXPECT_NE(error("faults:\n  - {at_s: 1, fault: bus_off}\n").find("faults[0].for_s: missing"), std::string::npos);
   EXPECT_TRUE(parse_fault_script("", "none", robot("husky"), kTasks).empty());
+}
+
+TEST(FaultInjector, OneLidarOfTwoWithoutANameIsTheFirstAndNoneOnARobotWithOne) {
+  const std::string text = "faults:\n  - {at_s: 1, fault: lidar_silent, for_s: 1}\n";
+  testing::AnalyticWorld flat([](double, double) { return 0.0f; });
+  FaultedWorld world(flat, 0, 0);
+  const TruePose still{};
+  FaultInjector telemax(parse_fault_script(text, "faults.yaml", robot("telemax"), kTasks), 2, true);
+  telemax.step(1'500'000'000, 0.005, still, world);
+  EXPECT_TRUE(telemax.lidar_silent(0));
+  EXPECT_FALSE(telemax.lidar_silent(1));
+  EXPECT_EQ(telemax.not_applicable(), 0u);
+  FaultInjector husky(parse_fault_script(text, "faults.yaml", robot("husky"), kTasks), 1, true);
+  husky.step(1'500'000'000, 0.005, still, world);
+  EXPECT_FALSE(husky.lidar_silent(0));  // its only lidar sees on
+  EXPECT_EQ(husky.not_applicable(), 1u);
 }
 
 TEST(FaultInjector, DriftsJumpsAndSilencesAsTimePasses) {
