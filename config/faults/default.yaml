@@ -2,7 +2,7 @@
 # injects, spread over a mission so that each has settled before the next (a 600 s mission
 # on the mine). What each does: platform/sim/fault_script.hpp. The drive faults act on the
 # robot's first CAN drive and the bus faults on the drives' bus; the legged Spot has neither,
-# and its summary counts them as not applicable; so are the one-of-two-lidars fault on a
+# and its summary counts them as not applicable, as it does the one-of-two-lidars fault on a
 # robot with one lidar. The obstacle is a 2 m wall, narrower than the mine's tunnels: an
 # obstacle that appears after the plans were made, to be gone round (a dead end for good
 # would end the mission; it has its own test).
