@@ -56,22 +56,14 @@ TEST_P(Trap, HuskyReachesTheGoal) {
 
 // goal_behind: the goal behind the robot in a 3 m corridor; v_dead_end: a V-shaped dead
 // end on the straight line to the goal; cliff_beside: a 3 m drop 1.2 m from the goal;
-// pole_field: 250 poles 2-5 cm thin, 1.5 m apart, across the whole way.
-INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap, testing::Values("goal_behind", "v_dead_end", "cliff_beside", "pole_field"),
-                         [](const auto& world) { return std::string(world.param); });
-
-// Started 0.2 m from a wall with the goal behind it, the Husky must not turn on the spot
-// into the wall, which its lidar sees only from 0.4 m up: before the ground segmentation
+// pole_field: 250 poles 2-5 cm thin, 1.5 m apart, across the whole way; wall_beside:
+// started 0.2 m from a wall with the goal behind it, the Husky must not turn on the spot
+// into the wall, which its lidar sees only from 0.4 m up (before the ground segmentation
 // knew its blind radius, the wall's lowest returns passed for ground and the rest for
-// obstacles 0.1 m high, and the Husky hit the wall 1.6 s in.
-TEST(PlannedDrive, StartedBesideAWallTheHuskyDoesNotTurnIntoIt) {
-  const std::string dir = fresh_dir("planned-wall-beside");
-  ASSERT_EQ(record_sim(dir, test_world("wall_beside"), "husky", 0, std::nullopt, true, "", "planned"), 0);
-  const std::string summary = read_text(dir + "/summary.json");
-  EXPECT_EQ(summary_number(summary, "critical_failures"), 0.0) << summary;
-  EXPECT_EQ(summary_number(summary, "goals_reached"), 1.0) << summary;
-  EXPECT_NE(summary.find("\"replay_verified\": true"), std::string::npos) << summary;
-}
+// obstacles 0.1 m high, and the Husky hit the wall 1.6 s in).
+INSTANTIATE_TEST_SUITE_P(PlannedDrive, Trap,
+                         testing::Values("goal_behind", "v_dead_end", "cliff_beside", "pole_field", "wall_beside"),
+                         [](const auto& world) { return std::string(world.param); });
 
 class EveryRobot : public testing::TestWithParam<const char*> {};
 
